@@ -1,0 +1,15 @@
+#pragma once
+// Each subcommand registers its options on the app and returns the function that runs it.
+#include <CLI/CLI.hpp>
+
+#include <functional>
+
+namespace wap::cli {
+
+using Action = std::function<int()>;
+
+Action add_sea_state(CLI::App& app);
+Action add_levbm(CLI::App& app);
+Action add_demo(CLI::App& app);
+
+} // namespace wap::cli

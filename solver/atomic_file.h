@@ -1,0 +1,14 @@
+#pragma once
+// Files that others read are written whole or not at all: the text goes to a temporary file
+// beside the target, is flushed, and is renamed over it. A kill at any moment leaves the old
+// file or the new one, never a torn one.
+#include <filesystem>
+#include <string_view>
+
+namespace wap {
+
+// Throws std::runtime_error naming the path (and the OS reason) on any failure, e.g. a full
+// disk or an unwritable folder; the temporary file is removed then.
+void write_file_atomic(const std::filesystem::path& path, std::string_view content);
+
+} // namespace wap

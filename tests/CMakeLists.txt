@@ -1,0 +1,19 @@
+include(GoogleTest)
+set(WAP_TEST_SOURCES
+  test_config_reader.cpp
+  test_heave.cpp
+  test_lev_model.cpp
+  test_metrics.cpp
+  test_random.cpp
+  test_sea_state.cpp
+  test_spectrum.cpp
+)
+add_executable(wap_tests ${WAP_TEST_SOURCES})
+target_link_libraries(wap_tests PRIVATE wap_solver GTest::gtest_main)
+target_compile_definitions(wap_tests PRIVATE
+  WAP_SOURCE_DIR="${PROJECT_SOURCE_DIR}" WAP_BINARY="$<TARGET_FILE:wap>")
+gtest_discover_tests(wap_tests DISCOVERY_TIMEOUT 60)
+
+# The command line, end to end: exit codes and JSON of the installed binary.
+add_test(NAME cli COMMAND ${CMAKE_COMMAND} -E env WAP=$<TARGET_FILE:wap>
+  bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh ${PROJECT_SOURCE_DIR})

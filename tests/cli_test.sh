@@ -1,0 +1,79 @@
+#!/usr/bin/env bash
+# End-to-end checks of the wap command line: Table 1 through `wap sea-state --json`,
+# the LEV model numbers, CSV outputs, and exit code 2 with a one-line message on bad input.
+set -u
+src=$1
+fail=0
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+
+check() { # name, condition (already evaluated: 0 = ok)
+  if [ "$2" -eq 0 ]; then echo "ok   $1"; else echo "FAIL $1"; fail=1; fi
+}
+json_get() { # file key -> value
+  python3 -c "import json,sys; v=json.load(open('$1'))['$2']; print(v)"
+}
+near() { # value target tol
+  python3 -c "import sys; sys.exit(0 if abs($1-($2)) <= $3 else 1)"
+}
+
+# Table 1: hs_wind -> E_total lambda_E St_w, each to the printed digits.
+while read -r hw E lam lamd st std; do
+  "$WAP" sea-state --hs-swell 1.5 --hs-wind "$hw" --json > "$tmp/s.json"; rc=$?
+  check "sea-state $hw exit 0" $rc
+  e=$(json_get "$tmp/s.json" E_total); l=$(json_get "$tmp/s.json" lambda_E); s=$(json_get "$tmp/s.json" St_w)
+  python3 -c "import sys; sys.exit(0 if round($e,3)==$E and round($l,$lamd)==$lam and round($s,$std)==$st else 1)"
+  check "Table 1 row Hs_W=$hw: E=$e lambda=$l St_w=$s" $?
+done <<'ROWS'
+0.5 0.156 9.0 1 0.103 3
+0.672 0.169 4.98 2 0.12 2
+0.993 0.202 2.28 2 0.16 2
+1.5 0.281 1.0 1 0.228 3
+3.0 0.703 0.25 2 0.437 3
+ROWS
+
+for k in E_swell E_wind E_total lambda_E f_eff St_w period df n_bins; do
+  python3 -c "import json,sys; sys.exit(0 if '$k' in json.load(open('$tmp/s.json')) else 1)"
+  check "sea-state JSON has $k" $?
+done
+
+"$WAP" levbm --st 0.437 --json > "$tmp/l.json"
+check "levbm exit 0" $?
+near "$(json_get "$tmp/l.json" theta0_opt)" 0.4706 0.0047; check "levbm theta0_opt 0.4706" $?
+near "$(json_get "$tmp/l.json" CT_opt)" 0.606 0.00606; check "levbm CT_opt 0.606" $?
+near "$(json_get "$tmp/l.json" CT_opt_ueff2)" 1.41 0.0141; check "levbm CT_opt_ueff2 1.41" $?
+
+"$WAP" levbm --from 0 --to 0.5 --n 11 --csv "$tmp/lev.csv" > /dev/null
+[ "$(wc -l < "$tmp/lev.csv")" -eq 12 ]; check "levbm --csv writes 11 rows and a header" $?
+
+"$WAP" sea-state --case "$src/cases/ss2.toml" --realization 2 --heave "$tmp/h.csv" \
+  --spectrum "$tmp/sp.csv" --json > "$tmp/c.json"
+check "sea-state --case --heave --spectrum exit 0" $?
+[ "$(head -1 "$tmp/h.csv")" = "t,h,hdot,hddot" ]; check "heave CSV header" $?
+[ "$(head -1 "$tmp/sp.csv")" = "f,S_swell,S_wind,S_total" ]; check "spectrum CSV header" $?
+near "$(json_get "$tmp/c.json" St_w)" 0.228 0.0005; check "ss2.toml gives St_w 0.228" $?
+
+bad() { # expected-substring args...
+  local want=$1; shift
+  "$WAP" "$@" > "$tmp/out" 2> "$tmp/err"; rc=$?
+  [ $rc -eq 2 ] && grep -qF -- "$want" "$tmp/err" && [ "$(wc -l < "$tmp/err")" -eq 1 ]
+  check "exit 2 and one line naming '$want' for: $*" $?
+}
+bad "--hs-wind" sea-state --hs-wind -1
+bad "[0, inf)" sea-state --hs-swell -0.5
+bad "--gamma-wind" sea-state --gamma-wind 0.5
+bad "--fp-swell" sea-state --fp-swell 0
+bad "--bogus" sea-state --bogus 1
+bad "--st" levbm --st -1
+bad "hs_wind" sea-state --hs-swell 0 --hs-wind 0
+printf '[sea_state]\nhs_wnd = 1\n' > "$tmp/bad.toml"
+bad "did you mean 'hs_wind'" sea-state --case "$tmp/bad.toml"
+head -c 300 /dev/urandom > "$tmp/binary.toml"
+"$WAP" sea-state --case "$tmp/binary.toml" > /dev/null 2>&1; rc=$?
+[ $rc -eq 2 ]; check "binary case file gives exit 2" $?
+
+"$WAP" --help > /dev/null; check "wap --help exit 0" $?
+"$WAP" sea-state --help | grep -q "hs-wind"; check "sea-state --help lists --hs-wind" $?
+
+if [ $fail -ne 0 ]; then echo "cli tests failed"; exit 1; fi
+echo "cli tests passed"

@@ -1,0 +1,73 @@
+#include "case_config.h"
+#include "config_reader.h"
+
+#include "error.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+using namespace wap;
+
+namespace {
+std::string error_of(const std::string& text) {
+  try {
+    parse_case(text, "x.toml");
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+} // namespace
+
+TEST(ConfigReader, SuggestsTheNearestKey) {
+  const std::string e = error_of("[sea_state]\nhs_wnd = 0.5\n");
+  EXPECT_NE(e.find("x.toml:2: sea_state.hs_wnd is not a known key"), std::string::npos) << e;
+  EXPECT_NE(e.find("did you mean 'hs_wind'"), std::string::npos) << e;
+}
+
+TEST(ConfigReader, NamesFileLineKeyAndRange) {
+  const std::string e = error_of("name = 'a'\n[sea_state]\n\nhs_wind = -0.5\n");
+  EXPECT_NE(e.find("x.toml:4: sea_state.hs_wind = -0.5 is out of range [0, inf)"),
+            std::string::npos)
+      << e;
+  EXPECT_NE(error_of("[sea_state]\ngamma_wind = 0.5\n").find("[1, inf)"), std::string::npos);
+  EXPECT_NE(error_of("[sea_state]\nfp_wind = 0\n").find("(0, inf)"), std::string::npos);
+  EXPECT_NE(error_of("[sea_state]\nhs_wind = 'big'\n").find("must be a number"), std::string::npos);
+  EXPECT_NE(error_of("[sea_state]\nhs_wind = nan\n").find("out of range"), std::string::npos);
+  EXPECT_NE(error_of("[sea_state]\nhs_wind = inf\n").find("out of range"), std::string::npos);
+  EXPECT_NE(error_of("[waves]\nrealization = 0\n").find("waves.realization"), std::string::npos);
+  EXPECT_NE(error_of("[sea_state]\nforcing = 'tri'\n").find("allowed: bimodal"),
+            std::string::npos);
+}
+
+TEST(ConfigReader, ReportsTomlSyntaxErrorsWithPosition) {
+  const std::string e = error_of("[sea_state\nhs = 1\n");
+  EXPECT_EQ(e.rfind("x.toml:1:", 0), 0u) << e;
+}
+
+TEST(ConfigReader, ResolvedCaseRoundTrips) {
+  CaseConfig c = parse_case("name = 'SS2'\n[sea_state]\nhs_wind = 1.5\n", "x.toml");
+  std::ostringstream s;
+  s << to_toml(c);
+  const CaseConfig d = parse_case(s.str(), "resolved.toml");
+  EXPECT_EQ(d.name, "SS2");
+  EXPECT_EQ(d.waves.hs_wind, 1.5);
+  EXPECT_EQ(d.waves.df, c.waves.df);
+  EXPECT_EQ(d.waves.seed, c.waves.seed);
+}
+
+TEST(ConfigReader, ShippedSeaStateCasesLoad) {
+  const std::filesystem::path dir = std::filesystem::path(WAP_SOURCE_DIR) / "cases";
+  for (const char* name : {"ss1a", "ss1b", "ss1c", "ss2", "ss3"}) {
+    const CaseConfig c = load_case(dir / (std::string(name) + ".toml"));
+    EXPECT_EQ(c.waves.forcing, "bimodal") << name;
+    EXPECT_EQ(c.waves.hs_swell, 1.5) << name;
+  }
+}
+
+TEST(ConfigReader, EditDistance) {
+  EXPECT_EQ(edit_distance("kitten", "sitting"), 3u);
+  EXPECT_EQ(nearest_key("gama_wind", {"gamma_wind", "hs_wind"}), "gamma_wind");
+  EXPECT_EQ(nearest_key("zzzzzzzz", {"hs"}), "");
+}
