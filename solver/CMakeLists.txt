@@ -1,6 +1,11 @@
 # The numerical core and the run-directory I/O. Depends on no other folder of ours.
 add_library(wap_solver STATIC
   atomic_file.cpp
+  body.cpp
+  flow.cpp
+  grid.cpp
+  immersed_boundary.cpp
+  poisson.cpp
   case_config.cpp
   config_reader.cpp
   heave.cpp
@@ -11,4 +16,10 @@ add_library(wap_solver STATIC
   wave_forcing.cpp
 )
 target_include_directories(wap_solver PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(wap_solver PUBLIC tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json)
+find_package(Eigen3 REQUIRED NO_MODULE)
+find_package(OpenMP REQUIRED)
+find_library(CHOLMOD_LIBRARY cholmod REQUIRED)
+find_path(CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse REQUIRED)
+target_include_directories(wap_solver PUBLIC ${CHOLMOD_INCLUDE_DIR})
+target_link_libraries(wap_solver PUBLIC tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json
+  Eigen3::Eigen OpenMP::OpenMP_CXX ${CHOLMOD_LIBRARY})

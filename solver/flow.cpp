@@ -1,0 +1,369 @@
+#include "flow.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <sstream>
+
+namespace wap {
+
+std::string to_string(Convection c) { return c == Convection::central ? "central" : "quick"; }
+
+namespace {
+using Clock = std::chrono::steady_clock;
+double seconds_since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+// Axis coordinates with two ghost cells each side: mirrored widths, or wrapped if periodic.
+void extend(const Axis& a, bool periodic, std::vector<double>& xf, std::vector<double>& xc,
+            std::vector<double>& w) {
+  const int n = a.n();
+  w.assign(n + 4, 0.0);
+  for (int i = -2; i < n + 2; ++i) {
+    int k = i;
+    if (periodic)
+      k = (i + n) % n;
+    else
+      k = std::clamp(i, 0, n - 1);
+    w[i + 2] = a.w[k];
+  }
+  xf.assign(n + 5, 0.0);
+  xf[2] = a.xf[0];
+  for (int i = 0; i <= n; ++i)
+    xf[i + 2] = a.xf[i];
+  xf[1] = xf[2] - w[1];
+  xf[0] = xf[1] - w[0];
+  xf[n + 3] = xf[n + 2] + w[n + 2];
+  xf[n + 4] = xf[n + 3] + w[n + 3];
+  xc.assign(n + 4, 0.0);
+  for (int i = 0; i < n + 4; ++i)
+    xc[i] = 0.5 * (xf[i] + xf[i + 1]);
+}
+
+inline double quick(double vel, double a, double b, double c, double d) {
+  return vel >= 0.0 ? 0.75 * b + 0.375 * c - 0.125 * a : 0.75 * c + 0.375 * b - 0.125 * d;
+}
+} // namespace
+
+FlowSolver::FlowSolver(Grid grid, FlowParams params, const Shape* shape)
+    : grid_(std::move(grid)), params_(std::move(params)), shape_(shape), poisson_(grid_) {
+  const int nx = grid_.nx(), ny = grid_.ny();
+  extend(grid_.x, grid_.periodic_x, xf_, xc_, wx_);
+  extend(grid_.y, grid_.periodic_y, yf_, yc_, wy_);
+  u_ = Field(nx + 1, ny);
+  v_ = Field(nx, ny + 1);
+  p_ = Field(nx, ny);
+  us_ = u_;
+  vs_ = v_;
+  Hu_ = Hu_old_ = u_;
+  Hv_ = Hv_old_ = v_;
+  rhs_.assign(static_cast<std::size_t>(nx) * ny, 0.0);
+  ulat_.x = grid_.x.xf;
+  ulat_.y = grid_.y.xc;
+  ulat_.i_lo = grid_.periodic_x ? 0 : 1;
+  ulat_.i_hi = nx;
+  ulat_.j_lo = 0;
+  ulat_.j_hi = ny;
+  vlat_.x = grid_.x.xc;
+  vlat_.y = grid_.y.xf;
+  vlat_.i_lo = 0;
+  vlat_.i_hi = nx;
+  vlat_.j_lo = grid_.periodic_y ? 0 : 1;
+  vlat_.j_hi = ny;
+  plat_.x = grid_.x.xc;
+  plat_.y = grid_.y.xc;
+  if (shape_)
+    ib_ = std::make_unique<ImmersedBoundary>(*shape_);
+  set_velocity([&](double, double) { return params_.freestream(0.0); });
+}
+
+void FlowSolver::set_velocity(const std::function<Vec2(double, double)>& f) {
+  const int nx = grid_.nx(), ny = grid_.ny();
+  for (int j = 0; j < ny; ++j)
+    for (int i = 0; i <= nx; ++i)
+      u_(i, j) = f(XF(i), YC(j)).x;
+  for (int j = 0; j <= ny; ++j)
+    for (int i = 0; i < nx; ++i)
+      v_(i, j) = f(XC(i), YF(j)).y;
+  fill_ghosts(u_, v_, t_);
+}
+
+void FlowSolver::fill_ghosts(Field& u, Field& v, double t) const {
+  const int nx = grid_.nx(), ny = grid_.ny();
+  const Vec2 U = params_.freestream(t);
+  if (grid_.periodic_x) {
+    for (int j = 0; j < ny; ++j) {
+      u(nx, j) = u(0, j);
+      u(-1, j) = u(nx - 1, j);
+      u(-2, j) = u(nx - 2, j);
+      u(nx + 1, j) = u(1, j);
+    }
+    for (int j = 0; j <= ny; ++j) {
+      v(-1, j) = v(nx - 1, j);
+      v(-2, j) = v(nx - 2, j);
+      v(nx, j) = v(0, j);
+      v(nx + 1, j) = v(1, j);
+    }
+  } else {
+    for (int j = 0; j < ny; ++j) {
+      u(0, j) = U.x;
+      u(-1, j) = u(-2, j) = U.x;
+      u(nx + 1, j) = u(nx, j);
+    }
+    for (int j = 0; j <= ny; ++j) {
+      v(-1, j) = 2.0 * U.y - v(0, j);
+      v(-2, j) = v(-1, j);
+      v(nx, j) = v(nx - 1, j);
+      v(nx + 1, j) = v(nx - 1, j);
+    }
+  }
+  if (grid_.periodic_y) {
+    for (int i = -2; i <= nx + 1; ++i) {
+      u(i, -1) = u(i, ny - 1);
+      u(i, -2) = u(i, ny - 2);
+      u(i, ny) = u(i, 0);
+      u(i, ny + 1) = u(i, 1);
+    }
+    for (int i = -2; i <= nx + 1; ++i) {
+      v(i, ny) = v(i, 0);
+      v(i, -1) = v(i, ny - 1);
+      v(i, -2) = v(i, ny - 2);
+      v(i, ny + 1) = v(i, 1);
+    }
+  } else {
+    for (int i = -2; i <= nx + 1; ++i) {
+      u(i, -1) = 2.0 * U.x - u(i, 0);
+      u(i, -2) = u(i, -1);
+      u(i, ny) = 2.0 * U.x - u(i, ny - 1);
+      u(i, ny + 1) = u(i, ny);
+    }
+    for (int i = -2; i <= nx; ++i) {
+      v(i, 0) = U.y;
+      v(i, ny) = U.y;
+      v(i, -1) = 2.0 * v(i, 0) - v(i, 1);
+      v(i, -2) = v(i, -1);
+      v(i, ny + 1) = 2.0 * v(i, ny) - v(i, ny - 1);
+    }
+  }
+}
+
+void FlowSolver::momentum_rhs(Field& Hu, Field& Hv) const {
+  const Field& u = u_;
+  const Field& v = v_;
+  const double nu = params_.nu;
+  const bool q = params_.convection == Convection::quick;
+#pragma omp parallel for schedule(static)
+  for (int j = ulat_.j_lo; j < ulat_.j_hi; ++j) {
+    for (int i = ulat_.i_lo; i < ulat_.i_hi; ++i) {
+      const double dxu = XC(i) - XC(i - 1), dyu = WY(j);
+      const double ue_t = 0.5 * (u(i, j) + u(i + 1, j)), uw_t = 0.5 * (u(i - 1, j) + u(i, j));
+      const double ue = q ? quick(ue_t, u(i - 1, j), u(i, j), u(i + 1, j), u(i + 2, j)) : ue_t;
+      const double uw = q ? quick(uw_t, u(i - 2, j), u(i - 1, j), u(i, j), u(i + 1, j)) : uw_t;
+      const double wxi = (XF(i) - XC(i - 1)) / dxu;
+      const double vn = (1 - wxi) * v(i - 1, j + 1) + wxi * v(i, j + 1);
+      const double vs = (1 - wxi) * v(i - 1, j) + wxi * v(i, j);
+      const double wn = (YF(j + 1) - YC(j)) / (YC(j + 1) - YC(j));
+      const double ws = (YF(j) - YC(j - 1)) / (YC(j) - YC(j - 1));
+      const double un_c = (1 - wn) * u(i, j) + wn * u(i, j + 1);
+      const double us_c = (1 - ws) * u(i, j - 1) + ws * u(i, j);
+      const double un = q ? quick(vn, u(i, j - 1), u(i, j), u(i, j + 1), u(i, j + 2)) : un_c;
+      const double us = q ? quick(vs, u(i, j - 2), u(i, j - 1), u(i, j), u(i, j + 1)) : us_c;
+      const double conv = (ue_t * ue - uw_t * uw) / dxu + (vn * un - vs * us) / dyu;
+      const double diff =
+          nu * ((u(i + 1, j) - u(i, j)) / WX(i) - (u(i, j) - u(i - 1, j)) / WX(i - 1)) / dxu +
+          nu * ((u(i, j + 1) - u(i, j)) / (YC(j + 1) - YC(j)) -
+                (u(i, j) - u(i, j - 1)) / (YC(j) - YC(j - 1))) / dyu;
+      Hu(i, j) = diff - conv;
+    }
+  }
+#pragma omp parallel for schedule(static)
+  for (int j = vlat_.j_lo; j < vlat_.j_hi; ++j) {
+    for (int i = vlat_.i_lo; i < vlat_.i_hi; ++i) {
+      const double dxv = WX(i), dyv = YC(j) - YC(j - 1);
+      const double wy = (YF(j) - YC(j - 1)) / dyv;
+      const double ue = (1 - wy) * u(i + 1, j - 1) + wy * u(i + 1, j);
+      const double uw = (1 - wy) * u(i, j - 1) + wy * u(i, j);
+      const double we = (XF(i + 1) - XC(i)) / (XC(i + 1) - XC(i));
+      const double ww = (XF(i) - XC(i - 1)) / (XC(i) - XC(i - 1));
+      const double ve_c = (1 - we) * v(i, j) + we * v(i + 1, j);
+      const double vw_c = (1 - ww) * v(i - 1, j) + ww * v(i, j);
+      const double ve = q ? quick(ue, v(i - 1, j), v(i, j), v(i + 1, j), v(i + 2, j)) : ve_c;
+      const double vw = q ? quick(uw, v(i - 2, j), v(i - 1, j), v(i, j), v(i + 1, j)) : vw_c;
+      const double vn_t = 0.5 * (v(i, j) + v(i, j + 1)), vs_t = 0.5 * (v(i, j - 1) + v(i, j));
+      const double vn = q ? quick(vn_t, v(i, j - 1), v(i, j), v(i, j + 1), v(i, j + 2)) : vn_t;
+      const double vs = q ? quick(vs_t, v(i, j - 2), v(i, j - 1), v(i, j), v(i, j + 1)) : vs_t;
+      const double conv = (ue * ve - uw * vw) / dxv + (vn_t * vn - vs_t * vs) / dyv;
+      const double diff =
+          nu * ((v(i + 1, j) - v(i, j)) / (XC(i + 1) - XC(i)) -
+                (v(i, j) - v(i - 1, j)) / (XC(i) - XC(i - 1))) / dxv +
+          nu * ((v(i, j + 1) - v(i, j)) / WY(j) - (v(i, j) - v(i, j - 1)) / WY(j - 1)) / dyv;
+      Hv(i, j) = diff - conv;
+    }
+  }
+}
+
+StepStats FlowSolver::step(const Pose& pose) {
+  const int nx = grid_.nx(), ny = grid_.ny();
+  const double dt = params_.dt, t_new = t_ + dt;
+  auto t0 = Clock::now();
+  momentum_rhs(Hu_, Hv_);
+  const double a = have_old_ ? 1.5 : 1.0, b = have_old_ ? -0.5 : 0.0;
+  us_ = u_;
+  vs_ = v_;
+#pragma omp parallel for schedule(static)
+  for (int j = ulat_.j_lo; j < ulat_.j_hi; ++j)
+    for (int i = ulat_.i_lo; i < ulat_.i_hi; ++i)
+      us_(i, j) = u_(i, j) + dt * (a * Hu_(i, j) + b * Hu_old_(i, j));
+#pragma omp parallel for schedule(static)
+  for (int j = vlat_.j_lo; j < vlat_.j_hi; ++j)
+    for (int i = vlat_.i_lo; i < vlat_.i_hi; ++i)
+      vs_(i, j) = v_(i, j) + dt * (a * Hv_(i, j) + b * Hv_old_(i, j));
+  const Vec2 U = params_.freestream(t_new);
+  if (!grid_.periodic_x) {
+    // Convective outflow du/dt + U du/dx = 0, then a uniform correction so that the
+    // boundary fluxes balance (the Neumann Poisson problem needs a compatible source).
+    const double Uc = std::max(params_.freestream(t_).x, 0.0);
+    for (int j = 0; j < ny; ++j) {
+      us_(0, j) = U.x;
+      us_(nx, j) = u_(nx, j) - dt * Uc * (u_(nx, j) - u_(nx - 1, j)) / WX(nx - 1);
+    }
+  }
+  if (!grid_.periodic_y)
+    for (int i = 0; i < nx; ++i)
+      vs_(i, 0) = vs_(i, ny) = U.y;
+  timing_.rhs += seconds_since(t0);
+  t0 = Clock::now();
+  if (ib_) {
+    ib_->apply(us_, ulat_, 0, pose);
+    ib_->apply(vs_, vlat_, 1, pose);
+  }
+  timing_.ib += seconds_since(t0);
+  t0 = Clock::now();
+  if (!grid_.periodic_x) {
+    double in = 0, out = 0, height = 0, net_y = 0;
+    for (int j = 0; j < ny; ++j) {
+      in += us_(0, j) * WY(j);
+      out += us_(nx, j) * WY(j);
+      height += WY(j);
+    }
+    if (!grid_.periodic_y)
+      for (int i = 0; i < nx; ++i)
+        net_y += (vs_(i, ny) - vs_(i, 0)) * WX(i);
+    const double corr = (in - out - net_y) / height;
+    for (int j = 0; j < ny; ++j)
+      us_(nx, j) += corr;
+  }
+  if (grid_.periodic_x)
+    for (int j = 0; j < ny; ++j)
+      us_(nx, j) = us_(0, j);
+  if (grid_.periodic_y)
+    for (int i = 0; i < nx; ++i)
+      vs_(i, ny) = vs_(i, 0);
+#pragma omp parallel for schedule(static)
+  for (int j = 0; j < ny; ++j)
+    for (int i = 0; i < nx; ++i)
+      rhs_[i + static_cast<std::size_t>(j) * nx] =
+          ((us_(i + 1, j) - us_(i, j)) / WX(i) + (vs_(i, j + 1) - vs_(i, j)) / WY(j)) / dt;
+  timing_.other += seconds_since(t0);
+  t0 = Clock::now();
+  poisson_.solve(rhs_);
+  timing_.poisson += seconds_since(t0);
+  t0 = Clock::now();
+#pragma omp parallel for schedule(static)
+  for (int j = 0; j < ny; ++j)
+    for (int i = 0; i < nx; ++i)
+      p_(i, j) = rhs_[i + static_cast<std::size_t>(j) * nx];
+  auto P = [&](int i, int j) {
+    if (grid_.periodic_x)
+      i = (i + nx) % nx;
+    if (grid_.periodic_y)
+      j = (j + ny) % ny;
+    return p_(i, j);
+  };
+  u_ = us_;
+  v_ = vs_;
+#pragma omp parallel for schedule(static)
+  for (int j = ulat_.j_lo; j < ulat_.j_hi; ++j)
+    for (int i = ulat_.i_lo; i < ulat_.i_hi; ++i)
+      u_(i, j) -= dt * (P(i, j) - P(i - 1, j)) / (XC(i) - XC(i - 1));
+#pragma omp parallel for schedule(static)
+  for (int j = vlat_.j_lo; j < vlat_.j_hi; ++j)
+    for (int i = vlat_.i_lo; i < vlat_.i_hi; ++i)
+      v_(i, j) -= dt * (P(i, j) - P(i, j - 1)) / (YC(j) - YC(j - 1));
+  fill_ghosts(u_, v_, t_new);
+  std::swap(Hu_, Hu_old_);
+  std::swap(Hv_, Hv_old_);
+  have_old_ = true;
+  t_ = t_new;
+  ++n_;
+  StepStats st;
+  double cfl = 0.0, div = 0.0;
+#pragma omp parallel for reduction(max : cfl, div) schedule(static)
+  for (int j = 0; j < ny; ++j)
+    for (int i = 0; i < nx; ++i) {
+      const double uc = 0.5 * (u_(i, j) + u_(i + 1, j)), vc = 0.5 * (v_(i, j) + v_(i, j + 1));
+      const double c = (std::abs(uc) / WX(i) + std::abs(vc) / WY(j)) * dt;
+      cfl = std::max(cfl, std::isfinite(c) ? c : 1e300);
+      div = std::max(div, std::abs((u_(i + 1, j) - u_(i, j)) / WX(i) +
+                                   (v_(i, j + 1) - v_(i, j)) / WY(j)));
+    }
+  st.cfl = cfl;
+  st.max_divergence = div;
+  timing_.other += seconds_since(t0);
+  if (!(cfl <= params_.max_cfl)) {
+    std::ostringstream m;
+    m << "the flow diverged at step " << n_ << ", t = " << t_ << ": CFL = " << cfl
+      << " exceeds the limit " << params_.max_cfl << " (reduce dt, or use QUICK convection)";
+    throw DivergenceError(m.str());
+  }
+  return st;
+}
+
+Vec2 FlowSolver::velocity_at(Vec2 x) const {
+  int i, j;
+  double wx, wy;
+  locate(ulat_, x.x, x.y, i, j, wx, wy);
+  const double uu = (1 - wx) * (1 - wy) * u_(i, j) + wx * (1 - wy) * u_(i + 1, j) +
+                    (1 - wx) * wy * u_(i, j + 1) + wx * wy * u_(i + 1, j + 1);
+  locate(vlat_, x.x, x.y, i, j, wx, wy);
+  const double vv = (1 - wx) * (1 - wy) * v_(i, j) + wx * (1 - wy) * v_(i + 1, j) +
+                    (1 - wx) * wy * v_(i, j + 1) + wx * wy * v_(i + 1, j + 1);
+  return {uu, vv};
+}
+
+double FlowSolver::pressure_at(Vec2 x) const {
+  int i, j;
+  double wx, wy;
+  locate(plat_, x.x, x.y, i, j, wx, wy);
+  return (1 - wx) * (1 - wy) * p_(i, j) + wx * (1 - wy) * p_(i + 1, j) +
+         (1 - wx) * wy * p_(i, j + 1) + wx * wy * p_(i + 1, j + 1);
+}
+
+void FlowSolver::save(std::vector<double>& out) const {
+  out.clear();
+  out.push_back(t_);
+  out.push_back(static_cast<double>(n_));
+  out.push_back(have_old_ ? 1.0 : 0.0);
+  for (const Field* f : {&u_, &v_, &p_, &Hu_old_, &Hv_old_})
+    out.insert(out.end(), f->data().begin(), f->data().end());
+}
+
+void FlowSolver::load(const std::vector<double>& in) {
+  std::size_t need = 3;
+  for (const Field* f : {&u_, &v_, &p_, &Hu_old_, &Hv_old_})
+    need += f->data().size();
+  if (in.size() != need)
+    throw std::runtime_error("checkpoint does not match this grid");
+  t_ = in[0];
+  n_ = static_cast<long long>(in[1]);
+  have_old_ = in[2] != 0.0;
+  std::size_t k = 3;
+  for (Field* f : {&u_, &v_, &p_, &Hu_old_, &Hv_old_}) {
+    std::copy(in.begin() + static_cast<long>(k), in.begin() + static_cast<long>(k + f->data().size()),
+              f->data().begin());
+    k += f->data().size();
+  }
+}
+
+} // namespace wap

@@ -1,0 +1,111 @@
+#include "grid.h"
+
+#include "error.h"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+namespace wap {
+
+namespace {
+void finish_axis(Axis& ax) {
+  const int n = static_cast<int>(ax.xf.size()) - 1;
+  ax.xc.resize(n);
+  ax.w.resize(n);
+  for (int i = 0; i < n; ++i) {
+    ax.xc[i] = 0.5 * (ax.xf[i] + ax.xf[i + 1]);
+    ax.w[i] = ax.xf[i + 1] - ax.xf[i];
+  }
+}
+
+// Widths growing from dx by `ratio`, scaled so they sum to `length` exactly.
+std::vector<double> stretched_widths(double length, double dx, double ratio) {
+  std::vector<double> w;
+  if (length <= 1e-12 * dx)
+    return w;
+  double sum = 0.0, next = dx * ratio;
+  while (sum + next < length) {
+    w.push_back(next);
+    sum += next;
+    next *= ratio;
+  }
+  // Either stretch the widths to fill the rest, or add one more cell and shrink them,
+  // whichever keeps the widths closest to the geometric series.
+  if (w.empty() || (length - sum) > 0.5 * next) {
+    w.push_back(next);
+    sum += next;
+  }
+  const double scale = length / sum;
+  for (auto& x : w)
+    x *= scale;
+  return w;
+}
+} // namespace
+
+double Axis::face_gap(int i, bool periodic) const {
+  const int N = n();
+  if (i > 0 && i < N)
+    return xc[i] - xc[i - 1];
+  if (periodic)
+    return 0.5 * (w.front() + w.back());
+  return i == 0 ? 0.5 * w.front() : 0.5 * w.back();
+}
+
+int Axis::cell_of(double x) const {
+  const auto it = std::upper_bound(xf.begin(), xf.end(), x);
+  const int i = static_cast<int>(it - xf.begin()) - 1;
+  return std::clamp(i, 0, n() - 1);
+}
+
+double Axis::min_width() const { return *std::min_element(w.begin(), w.end()); }
+
+double Axis::max_ratio() const {
+  double r = 1.0;
+  for (std::size_t i = 1; i < w.size(); ++i)
+    r = std::max(r, std::max(w[i] / w[i - 1], w[i - 1] / w[i]));
+  return r;
+}
+
+Axis uniform_axis(double lo, double hi, int n) {
+  if (!(hi > lo) || n < 2)
+    throw InputError("uniform axis needs hi > lo and n >= 2");
+  Axis ax;
+  ax.xf.resize(n + 1);
+  for (int i = 0; i <= n; ++i)
+    ax.xf[i] = lo + (hi - lo) * i / n;
+  finish_axis(ax);
+  return ax;
+}
+
+Axis stretched_axis(double lo, double hi, double a, double b, double dx, double ratio) {
+  if (!(lo <= a && a < b && b <= hi))
+    throw InputError("grid: the refined box [" + std::to_string(a) + ", " + std::to_string(b) +
+                     "] must lie inside the domain [" + std::to_string(lo) + ", " +
+                     std::to_string(hi) + "]");
+  if (!(dx > 0.0) || (b - a) / dx > 1e6)
+    throw InputError("grid: dx = " + std::to_string(dx) + " must be > 0 and give <= 1e6 cells");
+  if (!(ratio >= 1.0 && ratio <= 1.5))
+    throw InputError("grid: stretch ratio " + std::to_string(ratio) + " is out of range [1, 1.5]");
+  const int nbox = std::max(1, static_cast<int>(std::lround((b - a) / dx)));
+  const double h = (b - a) / nbox;
+  Axis ax;
+  const std::vector<double> left = stretched_widths(a - lo, h, ratio);
+  const std::vector<double> right = stretched_widths(hi - b, h, ratio);
+  double x = lo;
+  ax.xf.push_back(x);
+  for (auto it = left.rbegin(); it != left.rend(); ++it)
+    ax.xf.push_back(x += *it);
+  for (int i = 0; i < nbox; ++i)
+    ax.xf.push_back(a + h * (i + 1));
+  x = b;
+  for (double wdt : right)
+    ax.xf.push_back(x += wdt);
+  ax.xf.back() = hi;
+  if (!left.empty())
+    ax.xf[left.size()] = a;
+  finish_axis(ax);
+  return ax;
+}
+
+} // namespace wap

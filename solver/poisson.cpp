@@ -1,0 +1,93 @@
+#include "poisson.h"
+
+#include <Eigen/CholmodSupport>
+#include <Eigen/Sparse>
+
+#include <chrono>
+#include <stdexcept>
+
+namespace wap {
+
+struct PoissonSolver::Impl {
+  int nx = 0, ny = 0;
+  std::vector<double> area; // cell areas: the symmetric form is -area * (D G)
+  Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<double>> llt;
+  Eigen::VectorXd b, x;
+};
+
+PoissonSolver::PoissonSolver(const Grid& g) : impl_(std::make_unique<Impl>()) {
+  const auto t0 = std::chrono::steady_clock::now();
+  Impl& m = *impl_;
+  m.nx = g.nx();
+  m.ny = g.ny();
+  const int n = m.nx * m.ny;
+  m.area.resize(n);
+  std::vector<Eigen::Triplet<double>> trip;
+  trip.reserve(5 * static_cast<std::size_t>(n));
+  auto id = [&](int i, int j) { return i + j * m.nx; };
+  for (int j = 0; j < m.ny; ++j) {
+    for (int i = 0; i < m.nx; ++i) {
+      const double dx = g.x.w[i], dy = g.y.w[j];
+      m.area[id(i, j)] = dx * dy;
+      double diag = 0.0;
+      // Coupling across a face: (face length) / (centre distance), the symmetric weight.
+      auto couple = [&](int ii, int jj, double c) {
+        trip.emplace_back(id(i, j), id(ii, jj), -c);
+        diag += c;
+      };
+      if (i > 0)
+        couple(i - 1, j, dy / g.x.face_gap(i, false));
+      else if (g.periodic_x)
+        couple(m.nx - 1, j, dy / g.x.face_gap(0, true));
+      if (i < m.nx - 1)
+        couple(i + 1, j, dy / g.x.face_gap(i + 1, false));
+      else if (g.periodic_x)
+        couple(0, j, dy / g.x.face_gap(0, true));
+      if (j > 0)
+        couple(i, j - 1, dx / g.y.face_gap(j, false));
+      else if (g.periodic_y)
+        couple(i, m.ny - 1, dx / g.y.face_gap(0, true));
+      if (j < m.ny - 1)
+        couple(i, j + 1, dx / g.y.face_gap(j + 1, false));
+      else if (g.periodic_y)
+        couple(i, 0, dx / g.y.face_gap(0, true));
+      // Pin the null space (constants) at one cell: adding 1 to its diagonal makes the
+      // matrix SPD and changes the solution only by a constant for compatible rhs.
+      if (i == 0 && j == 0)
+        diag += 1.0;
+      trip.emplace_back(id(i, j), id(i, j), diag);
+    }
+  }
+  Eigen::SparseMatrix<double> A(n, n);
+  A.setFromTriplets(trip.begin(), trip.end());
+  m.llt.compute(A);
+  if (m.llt.info() != Eigen::Success)
+    throw std::runtime_error("pressure Poisson matrix: CHOLMOD factorisation failed");
+  m.b.resize(n);
+  m.x.resize(n);
+  factor_seconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+PoissonSolver::~PoissonSolver() = default;
+
+void PoissonSolver::solve(std::vector<double>& r) {
+  Impl& m = *impl_;
+  const int n = m.nx * m.ny;
+  double net = 0.0, total_area = 0.0;
+  for (int k = 0; k < n; ++k) {
+    net += r[k] * m.area[k];
+    total_area += m.area[k];
+  }
+  const double mean_source = net / total_area;
+  for (int k = 0; k < n; ++k)
+    m.b[k] = -(r[k] - mean_source) * m.area[k];
+  m.x = m.llt.solve(m.b);
+  double mean = 0.0;
+  for (int k = 0; k < n; ++k)
+    mean += m.x[k] * m.area[k];
+  mean /= total_area;
+  for (int k = 0; k < n; ++k)
+    r[k] = m.x[k] - mean;
+}
+
+} // namespace wap
