@@ -1,7 +1,9 @@
 add_executable(wap
   main.cpp
+  cmd_bench.cpp
   cmd_demo.cpp
   cmd_levbm.cpp
+  cmd_run.cpp
   cmd_sea_state.cpp
 )
 target_link_libraries(wap PRIVATE wap_solver CLI11::CLI11)

@@ -19,7 +19,9 @@ int main(int argc, char** argv) {
   };
   add(wap::cli::add_sea_state);
   add(wap::cli::add_levbm);
+  add(wap::cli::add_run);
   add(wap::cli::add_demo);
+  add(wap::cli::add_bench);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

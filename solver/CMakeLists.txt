@@ -3,9 +3,12 @@ add_library(wap_solver STATIC
   atomic_file.cpp
   body.cpp
   flow.cpp
+  forces.cpp
+  flow_case.cpp
   grid.cpp
   immersed_boundary.cpp
   poisson.cpp
+  run.cpp
   case_config.cpp
   config_reader.cpp
   heave.cpp

@@ -22,6 +22,14 @@ CaseConfig parse_case(std::string_view text, const std::string& origin) {
   TableReader sea = top.section("sea_state");
   TableReader waves = top.section("waves");
   c.waves = read_wave_config(sea, waves);
+  for (const char* t : {"flow", "domain", "grid", "body", "motion", "time", "output"})
+    if (top.has(t)) {
+      c.flow = read_flow_case(top);
+      break;
+    }
+  if (!c.flow) // mark the flow tables as known so finish() does not refuse them
+    for (const char* t : {"flow", "domain", "grid", "body", "motion", "time", "output"})
+      top.subtable(t);
   top.finish();
   return c;
 }
@@ -32,7 +40,9 @@ CaseConfig load_case(const std::filesystem::path& path) {
     throw InputError(path.string() + ": cannot open the case file");
   std::ostringstream s;
   s << in.rdbuf();
-  return parse_case(s.str(), path.string());
+  CaseConfig c = parse_case(s.str(), path.string());
+  c.directory = path.parent_path().empty() ? "." : path.parent_path().string();
+  return c;
 }
 
 toml::table to_toml(const CaseConfig& c) {
@@ -41,6 +51,8 @@ toml::table to_toml(const CaseConfig& c) {
   write_wave_config(c.waves, sea, waves);
   root.insert_or_assign("sea_state", sea);
   root.insert_or_assign("waves", waves);
+  if (c.flow)
+    write_flow_case(*c.flow, root);
   return root;
 }
 

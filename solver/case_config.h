@@ -2,6 +2,7 @@
 // A case file (TOML): everything one run needs. This holds the parts built so far; each
 // table is read by the reader of its concept, and `to_toml` writes the fully resolved case
 // (every default written out) for the run directory.
+#include "flow_case.h"
 #include "wave_forcing.h"
 
 #include <filesystem>
@@ -12,6 +13,8 @@ namespace wap {
 struct CaseConfig {
   std::string name = "case";
   WaveConfig waves;
+  std::optional<FlowCase> flow; // present when the file has any flow table
+  std::string directory = ".";  // the case file's folder, for relative paths in it
 };
 
 // Parses and checks a case file. Throws InputError with file:line, key and allowed range.

@@ -46,6 +46,13 @@ inline double quick(double vel, double a, double b, double c, double d) {
 }
 } // namespace
 
+double stable_dt(const Grid& g, double nu, double u_max, double cfl) {
+  const double h = std::min(g.x.min_width(), g.y.min_width());
+  const double convective = cfl * h / std::max(u_max, 1e-12);
+  const double diffusive = nu > 0 ? 0.8 / (4.0 * nu * 2.0 / (h * h)) : convective;
+  return std::min(convective, diffusive);
+}
+
 FlowSolver::FlowSolver(Grid grid, FlowParams params, const Shape* shape)
     : grid_(std::move(grid)), params_(std::move(params)), shape_(shape), poisson_(grid_) {
   const int nx = grid_.nx(), ny = grid_.ny();
@@ -205,7 +212,8 @@ void FlowSolver::momentum_rhs(Field& Hu, Field& Hv) const {
 
 StepStats FlowSolver::step(const Pose& pose) {
   const int nx = grid_.nx(), ny = grid_.ny();
-  const double dt = params_.dt, t_new = t_ + dt;
+  // Time as n dt, not a running sum, so long runs and resumed runs agree to the bit.
+  const double dt = params_.dt, t_new = static_cast<double>(n_ + 1) * dt;
   auto t0 = Clock::now();
   momentum_rhs(Hu_, Hv_);
   const double a = have_old_ ? 1.5 : 1.0, b = have_old_ ? -0.5 : 0.0;

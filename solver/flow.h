@@ -32,6 +32,10 @@ struct FlowParams {
   double max_cfl = 2.0; // a step above this is divergence
 };
 
+// A time step inside the stability limits of the explicit scheme: convective CFL `cfl` for
+// speeds up to u_max on the finest cell, and 0.8 of AB2's diffusion limit h^2 / (8 nu).
+double stable_dt(const Grid& g, double nu, double u_max, double cfl);
+
 class DivergenceError : public std::runtime_error {
 public:
   using std::runtime_error::runtime_error;

@@ -1,6 +1,7 @@
 include(GoogleTest)
 set(WAP_TEST_SOURCES
   test_config_reader.cpp
+  test_cylinder.cpp
   test_flow.cpp
   test_heave.cpp
   test_lev_model.cpp

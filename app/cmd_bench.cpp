@@ -1,0 +1,119 @@
+// wap bench: cost of whole time steps (ns per cell per step) of a moving ellipse in a stream,
+// following WaterLily's protocol: warm-up steps, several samples, the minimum reported.
+#include "cli_util.h"
+#include "commands.h"
+#include "flow.h"
+#include "forces.h"
+
+#include <nlohmann/json.hpp>
+#include <omp.h>
+
+#include <chrono>
+#include <cmath>
+#include <iostream>
+#include <memory>
+
+namespace wap::cli {
+
+namespace {
+struct BenchOptions {
+  long cells = 262144;
+  int steps = 20, warmup = 5, samples = 3, threads = 0;
+  bool json = false;
+};
+} // namespace
+
+Action add_bench(CLI::App& app) {
+  auto o = std::make_shared<BenchOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "bench", "Performance: ns per cell per step of a pitching, heaving ellipse in a stream");
+  cmd->add_option("--cells", o->cells, "Approximate number of grid cells")
+      ->check(CLI::Range(1000L, 20000000L))
+      ->capture_default_str();
+  cmd->add_option("--steps", o->steps, "Timed steps per sample")->check(CLI::Range(1, 100000))->capture_default_str();
+  cmd->add_option("--warmup", o->warmup, "Untimed steps first")->check(CLI::Range(0, 100000))->capture_default_str();
+  cmd->add_option("--samples", o->samples, "Samples; the fastest is reported")->check(CLI::Range(1, 100))->capture_default_str();
+  cmd->add_option("--threads", o->threads, "OpenMP threads (0: all cores)")->check(CLI::Range(0, 1024))->capture_default_str();
+  cmd->add_flag("--json", o->json, "Print JSON: cells, steps, threads, ns_per_cell_step, breakdown");
+  return [o]() {
+    if (o->threads > 0)
+      omp_set_num_threads(o->threads);
+    const int threads = omp_get_max_threads();
+    // A 1.5 : 1 uniform box around the foil.
+    const int ny = std::max(16, static_cast<int>(std::lround(std::sqrt(o->cells / 1.5))));
+    const int nx = static_cast<int>(std::lround(1.5 * ny));
+    Grid g;
+    g.x = uniform_axis(-1.5, 3.0, nx);
+    g.y = uniform_axis(-1.5, 1.5, ny);
+    FlowParams p;
+    p.nu = 1e-4;
+    p.dt = stable_dt(g, p.nu, 2.0, 0.3);
+    p.max_cfl = 5.0;
+    auto foil = make_ellipse(0.5, 0.04, {0.4, 0.0});
+    FlowSolver s(g, p, foil.get());
+    auto pose_at = [](double t) {
+      Pose q;
+      const double w = 2 * M_PI * 0.5;
+      q.position = {0.0, 0.25 * std::sin(w * t)};
+      q.velocity = {0.0, 0.25 * w * std::cos(w * t)};
+      q.acceleration = {0.0, -0.25 * w * w * std::sin(w * t)};
+      q.angle = 0.3 * std::sin(w * t + 1.0);
+      q.omega = 0.3 * w * std::cos(w * t + 1.0);
+      q.alpha = -0.3 * w * w * std::sin(w * t + 1.0);
+      return q;
+    };
+    auto advance = [&] {
+      const Pose q = pose_at(s.time() + p.dt);
+      s.step(q);
+      surface_forces(s, *foil, q, q.position);
+    };
+    for (int k = 0; k < o->warmup; ++k)
+      advance();
+    double best = 1e300;
+    FlowSolver::Timing before = s.timing(), best_split{};
+    for (int m = 0; m < o->samples; ++m) {
+      before = s.timing();
+      const auto t0 = std::chrono::steady_clock::now();
+      for (int k = 0; k < o->steps; ++k)
+        advance();
+      const double dt = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      if (dt < best) {
+        best = dt;
+        const auto& a = s.timing();
+        best_split = {a.rhs - before.rhs, a.ib - before.ib, a.poisson - before.poisson,
+                      a.other - before.other};
+      }
+    }
+    const double per = 1e9 / (static_cast<double>(g.cells()) * o->steps);
+    const double ns = best * per;
+    if (o->json) {
+      nlohmann::json j{{"cells", g.cells()},
+                       {"nx", nx},
+                       {"ny", ny},
+                       {"steps", o->steps},
+                       {"samples", o->samples},
+                       {"threads", threads},
+                       {"ns_per_cell_step", ns},
+                       {"breakdown_ns_per_cell_step",
+                        {{"advection_diffusion", best_split.rhs * per},
+                         {"immersed_boundary", best_split.ib * per},
+                         {"poisson", best_split.poisson * per},
+                         {"projection_and_rest", best_split.other * per},
+                         {"forces", (best - best_split.rhs - best_split.ib - best_split.poisson -
+                                     best_split.other) * per}}},
+                       {"poisson_factor_s", s.poisson_factor_seconds()}};
+      std::cout << j.dump(2) << "\n";
+    } else {
+      std::cout << "grid " << nx << " x " << ny << " = " << g.cells() << " cells, " << threads
+                << " thread(s), " << o->steps << " steps x " << o->samples << " samples\n"
+                << "  " << num(ns, 4) << " ns per cell per step (fastest sample)\n"
+                << "  advection+diffusion " << num(best_split.rhs * per, 3) << ", IB "
+                << num(best_split.ib * per, 3) << ", Poisson " << num(best_split.poisson * per, 3)
+                << ", projection+rest " << num(best_split.other * per, 3)
+                << "\n  Poisson factorisation " << num(s.poisson_factor_seconds(), 3) << " s\n";
+    }
+    return 0;
+  };
+}
+
+} // namespace wap::cli

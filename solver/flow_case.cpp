@@ -1,0 +1,216 @@
+#include "flow_case.h"
+
+#include "error.h"
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace wap {
+
+FlowCase read_flow_case(TableReader& root) {
+  FlowCase c;
+  const double inf = Range{}.hi;
+  const Range any{-1e6, 1e6}, pos{0.0, inf, true}, nonneg{0.0, 1e6};
+  {
+    TableReader f = root.section("flow");
+    c.re = f.number("re", c.re, {1e-3, 1e8});
+    c.nu = f.number("nu", c.nu, {0.0, 1e3});
+    c.u_inf = f.number("u_inf", c.u_inf, any);
+    c.v_inf = f.number("v_inf", c.v_inf, any);
+    c.convection = f.text("convection", c.convection, {"central", "quick"});
+    f.finish();
+    if (c.nu == 0.0 && std::hypot(c.u_inf, c.v_inf) == 0.0)
+      throw InputError(f.where("nu") + " must be > 0 when the free stream is zero");
+  }
+  {
+    TableReader d = root.section("domain");
+    c.x_min = d.number("x_min", c.x_min, any);
+    c.x_max = d.number("x_max", c.x_max, any);
+    c.y_min = d.number("y_min", c.y_min, any);
+    c.y_max = d.number("y_max", c.y_max, any);
+    c.periodic_x = d.boolean("periodic_x", c.periodic_x);
+    c.periodic_y = d.boolean("periodic_y", c.periodic_y);
+    d.finish();
+    if (!(c.x_max > c.x_min))
+      throw InputError(d.where("x_max") + " must be > domain.x_min");
+    if (!(c.y_max > c.y_min))
+      throw InputError(d.where("y_max") + " must be > domain.y_min");
+  }
+  {
+    TableReader g = root.section("grid");
+    c.box_x_min = g.number("box_x_min", c.box_x_min, any);
+    c.box_x_max = g.number("box_x_max", c.box_x_max, any);
+    c.box_y_min = g.number("box_y_min", c.box_y_min, any);
+    c.box_y_max = g.number("box_y_max", c.box_y_max, any);
+    c.dx = g.number("dx", c.dx, {1e-5, 10.0});
+    c.stretch = g.number("stretch", c.stretch, {1.0, 1.5});
+    g.finish();
+    if (!(c.x_min <= c.box_x_min && c.box_x_min < c.box_x_max && c.box_x_max <= c.x_max))
+      throw InputError(g.where("box_x_min") + ": the refined box must lie inside the domain");
+    if (!(c.y_min <= c.box_y_min && c.box_y_min < c.box_y_max && c.box_y_max <= c.y_max))
+      throw InputError(g.where("box_y_min") + ": the refined box must lie inside the domain");
+    const double cells = ((c.box_x_max - c.box_x_min) / c.dx) * ((c.box_y_max - c.box_y_min) / c.dx);
+    // About 40 doubles per cell (fields, AB2 history, the Cholesky factor).
+    if (cells > 5e7)
+      throw InputError(g.where("dx") + ": the refined box alone needs " +
+                       std::to_string(static_cast<long long>(cells)) + " cells (about " +
+                       std::to_string(static_cast<long long>(cells * 40 * 8 / 1e9)) +
+                       " GB); the limit is 5e7 cells");
+  }
+  {
+    TableReader b = root.section("body");
+    c.shape = b.text("shape", c.shape, {"circle", "ellipse", "polygon", "none"});
+    c.diameter = b.number("diameter", c.diameter, pos);
+    c.chord = b.number("chord", c.chord, pos);
+    c.thickness = b.number("thickness", c.thickness, pos);
+    c.pivot = b.number("pivot", c.pivot, {0.0, 1.0});
+    c.polygon_file = b.text("polygon_file", c.polygon_file);
+    b.finish();
+    if (c.shape == "polygon" && c.polygon_file.empty())
+      throw InputError(b.where("polygon_file") + " is needed for shape = 'polygon'");
+  }
+  {
+    TableReader m = root.section("motion");
+    c.motion = m.text("kind", c.motion, {"fixed", "harmonic", "translate"});
+    c.x0 = m.number("x0", c.x0, any);
+    c.y0 = m.number("y0", c.y0, any);
+    c.angle0 = m.number("angle0", c.angle0, {-7.0, 7.0});
+    c.vx = m.number("vx", c.vx, any);
+    c.vy = m.number("vy", c.vy, any);
+    c.x_amp = m.number("x_amp", c.x_amp, any);
+    c.x_freq = m.number("x_freq", c.x_freq, nonneg);
+    c.x_phase = m.number("x_phase", c.x_phase, any);
+    c.y_amp = m.number("y_amp", c.y_amp, any);
+    c.y_freq = m.number("y_freq", c.y_freq, nonneg);
+    c.y_phase = m.number("y_phase", c.y_phase, any);
+    c.angle_amp = m.number("angle_amp", c.angle_amp, {-3.2, 3.2});
+    c.angle_freq = m.number("angle_freq", c.angle_freq, nonneg);
+    c.angle_phase = m.number("angle_phase", c.angle_phase, any);
+    m.finish();
+  }
+  {
+    TableReader t = root.section("time");
+    c.dt = t.number("dt", c.dt, {0.0, 10.0});
+    c.cfl = t.number("cfl", c.cfl, {1e-3, 1.0});
+    c.u_max = t.number("u_max", c.u_max, {0.0, 1e3});
+    c.t_end = t.number("t_end", c.t_end, {0.0, 1e7});
+    c.max_cfl = t.number("max_cfl", c.max_cfl, {0.01, 100.0});
+    t.finish();
+  }
+  {
+    TableReader o = root.section("output");
+    c.every = static_cast<int>(o.integer("every", c.every, 1, 1000000));
+    c.reference_length = o.number("reference_length", c.reference_length, pos);
+    c.reference_velocity = o.number("reference_velocity", c.reference_velocity, {0.0, 1e6});
+    c.average_from = o.number("average_from", c.average_from, {0.0, 1e7});
+    o.finish();
+  }
+  return c;
+}
+
+void write_flow_case(const FlowCase& c, toml::table& root) {
+  root.insert_or_assign("flow", toml::table{{"re", c.re},
+                                            {"nu", c.nu},
+                                            {"u_inf", c.u_inf},
+                                            {"v_inf", c.v_inf},
+                                            {"convection", c.convection}});
+  root.insert_or_assign("domain", toml::table{{"x_min", c.x_min},
+                                              {"x_max", c.x_max},
+                                              {"y_min", c.y_min},
+                                              {"y_max", c.y_max},
+                                              {"periodic_x", c.periodic_x},
+                                              {"periodic_y", c.periodic_y}});
+  root.insert_or_assign("grid", toml::table{{"box_x_min", c.box_x_min},
+                                            {"box_x_max", c.box_x_max},
+                                            {"box_y_min", c.box_y_min},
+                                            {"box_y_max", c.box_y_max},
+                                            {"dx", c.dx},
+                                            {"stretch", c.stretch}});
+  root.insert_or_assign("body", toml::table{{"shape", c.shape},
+                                            {"diameter", c.diameter},
+                                            {"chord", c.chord},
+                                            {"thickness", c.thickness},
+                                            {"pivot", c.pivot},
+                                            {"polygon_file", c.polygon_file}});
+  root.insert_or_assign("motion", toml::table{{"kind", c.motion},      {"x0", c.x0},
+                                              {"y0", c.y0},            {"angle0", c.angle0},
+                                              {"vx", c.vx},            {"vy", c.vy},
+                                              {"x_amp", c.x_amp},      {"x_freq", c.x_freq},
+                                              {"x_phase", c.x_phase},  {"y_amp", c.y_amp},
+                                              {"y_freq", c.y_freq},    {"y_phase", c.y_phase},
+                                              {"angle_amp", c.angle_amp},
+                                              {"angle_freq", c.angle_freq},
+                                              {"angle_phase", c.angle_phase}});
+  root.insert_or_assign("time", toml::table{{"dt", c.dt},
+                                            {"cfl", c.cfl},
+                                            {"u_max", c.u_max},
+                                            {"t_end", c.t_end},
+                                            {"max_cfl", c.max_cfl}});
+  root.insert_or_assign("output", toml::table{{"every", c.every},
+                                              {"reference_length", c.reference_length},
+                                              {"reference_velocity", c.reference_velocity},
+                                              {"average_from", c.average_from}});
+}
+
+Grid make_grid(const FlowCase& c) {
+  Grid g;
+  g.x = stretched_axis(c.x_min, c.x_max, c.box_x_min, c.box_x_max, c.dx, c.stretch);
+  g.y = stretched_axis(c.y_min, c.y_max, c.box_y_min, c.box_y_max, c.dx, c.stretch);
+  g.periodic_x = c.periodic_x;
+  g.periodic_y = c.periodic_y;
+  return g;
+}
+
+std::unique_ptr<Shape> make_shape(const FlowCase& c, const std::string& case_dir) {
+  if (c.shape == "none")
+    return nullptr;
+  if (c.shape == "circle")
+    return make_ellipse(0.5 * c.diameter, 0.5 * c.diameter, {0, 0});
+  if (c.shape == "ellipse") // body frame origin at the pivot, chord along +x
+    return make_ellipse(0.5 * c.chord, 0.5 * c.thickness, {0.5 * c.chord - c.pivot * c.chord, 0});
+  std::filesystem::path file = c.polygon_file;
+  if (file.is_relative())
+    file = std::filesystem::path(case_dir) / file;
+  std::ifstream in(file);
+  if (!in)
+    throw InputError("body.polygon_file: cannot open " + file.string());
+  std::vector<Vec2> v;
+  std::string line;
+  int lineno = 0;
+  while (std::getline(in, line)) {
+    ++lineno;
+    if (line.empty() || line[0] == '#')
+      continue;
+    std::istringstream s(line);
+    Vec2 p;
+    if (!(s >> p.x >> p.y) || !std::isfinite(p.x) || !std::isfinite(p.y))
+      throw InputError(file.string() + ":" + std::to_string(lineno) + ": expected 'x y'");
+    v.push_back(p);
+  }
+  return make_polygon(std::move(v));
+}
+
+Pose prescribed_pose(const FlowCase& c, double t) {
+  Pose p;
+  p.position = {c.x0, c.y0};
+  p.angle = c.angle0;
+  if (c.motion == "translate") {
+    p.position = p.position + t * Vec2{c.vx, c.vy};
+    p.velocity = {c.vx, c.vy};
+  } else if (c.motion == "harmonic") {
+    auto osc = [t](double amp, double f, double ph, double& x, double& dx, double& ddx) {
+      const double w = 2 * M_PI * f;
+      x += amp * std::sin(w * t + ph);
+      dx += amp * w * std::cos(w * t + ph);
+      ddx += -amp * w * w * std::sin(w * t + ph);
+    };
+    osc(c.x_amp, c.x_freq, c.x_phase, p.position.x, p.velocity.x, p.acceleration.x);
+    osc(c.y_amp, c.y_freq, c.y_phase, p.position.y, p.velocity.y, p.acceleration.y);
+    osc(c.angle_amp, c.angle_freq, c.angle_phase, p.angle, p.omega, p.alpha);
+  }
+  return p;
+}
+
+} // namespace wap

@@ -1,0 +1,57 @@
+#pragma once
+// The flow part of a case file: [flow], [domain], [grid], [body], [motion], [time], [output].
+// Every key is documented in docs/cases.md with its unit, default and range.
+#include "body.h"
+#include "config_reader.h"
+#include "flow.h"
+#include "grid.h"
+
+#include <memory>
+#include <string>
+
+namespace wap {
+
+struct FlowCase {
+  // [flow]
+  double re = 100.0;  // Reynolds number U L / nu (used when nu = 0)
+  double nu = 0.0;    // kinematic viscosity; > 0 overrides re
+  double u_inf = 1.0, v_inf = 0.0;
+  std::string convection = "central";
+  // [domain]
+  double x_min = -10, x_max = 20, y_min = -10, y_max = 10;
+  bool periodic_x = false, periodic_y = false;
+  // [grid]
+  double box_x_min = -1, box_x_max = 3, box_y_min = -1, box_y_max = 1;
+  double dx = 0.05, stretch = 1.05;
+  // [body]
+  std::string shape = "circle"; // circle | ellipse | polygon | none
+  double diameter = 1.0;        // circle
+  double chord = 1.0, thickness = 0.08, pivot = 0.1; // ellipse: pivot from the leading edge
+  std::string polygon_file;     // polygon: "x y" per line, body frame
+  // [motion]
+  std::string motion = "fixed"; // fixed | harmonic | translate
+  double x0 = 0, y0 = 0, angle0 = 0;
+  double vx = 0, vy = 0; // translate
+  double x_amp = 0, x_freq = 0, x_phase = 0, y_amp = 0, y_freq = 0, y_phase = 0;
+  double angle_amp = 0, angle_freq = 0, angle_phase = 0; // radians
+  // [time]
+  double dt = 0.0, cfl = 0.3, t_end = 10.0, u_max = 0.0; // dt = 0: from cfl and u_max
+  double max_cfl = 1.5;
+  // [output]
+  int every = 1;
+  double reference_length = 1.0, reference_velocity = 0.0; // 0: |free stream| (or 1)
+  double average_from = 0.0; // metrics.json averages over t >= this
+
+  double viscosity() const { return nu > 0 ? nu : std::hypot(u_inf, v_inf) * 1.0 / re; }
+};
+
+// Reads the tables from the case root; throws InputError naming file:line and key.
+FlowCase read_flow_case(TableReader& root);
+void write_flow_case(const FlowCase& c, toml::table& root);
+
+Grid make_grid(const FlowCase& c);
+std::unique_ptr<Shape> make_shape(const FlowCase& c, const std::string& case_dir);
+// The body's pose at time t for the prescribed motion.
+Pose prescribed_pose(const FlowCase& c, double t);
+
+} // namespace wap

@@ -1,0 +1,22 @@
+#pragma once
+// Hydrodynamic force and moment on the body from the surface integral of pressure and shear.
+// The pressure inside the body is not physical with direct forcing, so the surface pressure
+// is taken from the fluid side: p_w = p(x_1) - d_1 dp/dn with dp/dn = -a_body . n (normal
+// momentum at a rigid wall, viscous term dropped), x_1 a probe at d_1 = 1.5 h along the
+// normal. The wall shear is nu d(u - u_body)_t/dn from a quadratic fit through two probes
+// (1.5 h and 2.5 h), u_rel = 0 at the wall.
+#include "flow.h"
+
+namespace wap {
+
+struct Forces {
+  Vec2 force;         // on the body, lab frame (density 1)
+  double moment = 0;  // about the reference point, counter-clockwise positive
+  Vec2 pressure_force, viscous_force;
+};
+
+// Surface integral on `panels` straight panels of the body's outline at `pose`.
+Forces surface_forces(const FlowSolver& flow, const Shape& shape, const Pose& pose,
+                      Vec2 moment_point, int panels = 0);
+
+} // namespace wap

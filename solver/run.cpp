@@ -1,0 +1,161 @@
+#include "run.h"
+
+#include "atomic_file.h"
+#include "error.h"
+#include "forces.h"
+
+#include <nlohmann/json.hpp>
+#include <omp.h>
+
+#include <chrono>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+namespace wap {
+
+namespace {
+double shedding_frequency(const std::vector<double>& t, const std::vector<double>& y) {
+  if (t.size() < 3)
+    return 0.0;
+  double lo = y[0], hi = y[0];
+  for (double v : y) {
+    lo = std::min(lo, v);
+    hi = std::max(hi, v);
+  }
+  const double mid = 0.5 * (lo + hi);
+  std::vector<double> up;
+  for (std::size_t k = 1; k < t.size(); ++k)
+    if (y[k - 1] < mid && y[k] >= mid)
+      up.push_back(t[k - 1] + (mid - y[k - 1]) / (y[k] - y[k - 1]) * (t[k] - t[k - 1]));
+  return up.size() > 2 ? static_cast<double>(up.size() - 1) / (up.back() - up.front()) : 0.0;
+}
+} // namespace
+
+int run_prescribed(const CaseConfig& c, const std::filesystem::path& out,
+                   const std::function<void(const RunProgress&)>& progress) {
+  namespace fs = std::filesystem;
+  if (!c.flow)
+    throw InputError("the case '" + c.name +
+                     "' has no flow tables ([flow], [domain], [grid], [body], ...): nothing to run");
+  const FlowCase& fc = *c.flow;
+  std::error_code ec;
+  fs::create_directories(out, ec);
+  if (ec)
+    throw std::runtime_error("cannot create the run directory " + out.string() + ": " + ec.message());
+  fs::remove(out / "metrics.json", ec);
+  {
+    std::ostringstream s;
+    s << "# resolved by wap: every default written out\n" << to_toml(c) << "\n";
+    write_file_atomic(out / "case.toml", s.str());
+  }
+  const Grid grid = make_grid(fc);
+  const auto shape = make_shape(fc, c.directory);
+  FlowParams params;
+  params.nu = fc.viscosity();
+  const Vec2 U{fc.u_inf, fc.v_inf};
+  params.freestream = [U](double) { return U; };
+  params.convection = fc.convection == "quick" ? Convection::quick : Convection::central;
+  const double u_scale = fc.u_max > 0 ? fc.u_max : 1.5 * std::max(std::hypot(U.x, U.y), 1.0);
+  params.dt = fc.dt > 0 ? fc.dt : stable_dt(grid, params.nu, u_scale, fc.cfl);
+  params.max_cfl = fc.max_cfl;
+  const double U_ref = fc.reference_velocity > 0 ? fc.reference_velocity
+                                                 : (std::hypot(U.x, U.y) > 0 ? std::hypot(U.x, U.y) : 1.0);
+  const double q = 0.5 * U_ref * U_ref * fc.reference_length;
+  std::ofstream log(out / "log.txt");
+  log << "case " << c.name << ": grid " << grid.nx() << " x " << grid.ny() << " = " << grid.cells()
+      << " cells, dx_min " << std::min(grid.x.min_width(), grid.y.min_width()) << ", dt "
+      << params.dt << ", nu " << params.nu << ", convection " << fc.convection << ", "
+      << omp_get_max_threads() << " thread(s)\n";
+  const auto t_start = std::chrono::steady_clock::now();
+  FlowSolver solver(grid, params, shape.get());
+  log << "pressure matrix factored in " << solver.poisson_factor_seconds() << " s\n";
+  std::ofstream ts(out / "timeseries.csv");
+  ts.precision(12);
+  ts << "t,x,y,angle,vx,vy,omega,CD,CL,CM,cfl\n";
+  const long long total = static_cast<long long>(std::ceil(fc.t_end / params.dt - 1e-9));
+  std::vector<double> tt, cd, cl;
+  double max_cfl = 0.0;
+  std::string status = "finished", message;
+  RunProgress pr;
+  pr.total_steps = total;
+  pr.t_end = fc.t_end;
+  try {
+    for (long long n = 0; n < total; ++n) {
+      const Pose pose = prescribed_pose(fc, solver.time() + params.dt);
+      const StepStats st = solver.step(pose);
+      max_cfl = std::max(max_cfl, st.cfl);
+      if (solver.steps() % fc.every != 0 && n + 1 != total)
+        continue;
+      Forces f;
+      if (shape)
+        f = surface_forces(solver, *shape, pose, pose.position);
+      const double CD = f.force.x / q, CL = f.force.y / q,
+                   CM = f.moment / (q * fc.reference_length);
+      if (!std::isfinite(CD) || !std::isfinite(CL))
+        throw DivergenceError("the forces became NaN at t = " + std::to_string(solver.time()));
+      ts << solver.time() << "," << pose.position.x << "," << pose.position.y << "," << pose.angle
+         << "," << pose.velocity.x << "," << pose.velocity.y << "," << pose.omega << "," << CD
+         << "," << CL << "," << CM << "," << st.cfl << "\n";
+      if (solver.time() >= fc.average_from) {
+        tt.push_back(solver.time());
+        cd.push_back(CD);
+        cl.push_back(CL);
+      }
+      pr.step = solver.steps();
+      pr.t = solver.time();
+      pr.cd = CD;
+      pr.cl = CL;
+      pr.wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
+      if (progress)
+        progress(pr);
+    }
+  } catch (const DivergenceError& e) {
+    status = "diverged";
+    message = e.what();
+    log << "diverged: " << message << "\n";
+  }
+  ts.flush();
+  if (!ts)
+    throw std::runtime_error("cannot write " + (out / "timeseries.csv").string() +
+                             " (disk full?)");
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
+  nlohmann::json m;
+  m["status"] = status;
+  if (!message.empty())
+    m["message"] = message;
+  m["case"] = c.name;
+  m["cells"] = grid.cells();
+  m["nx"] = grid.nx();
+  m["ny"] = grid.ny();
+  m["dx_min"] = std::min(grid.x.min_width(), grid.y.min_width());
+  m["dt"] = params.dt;
+  m["steps"] = solver.steps();
+  m["t_end"] = solver.time();
+  m["nu"] = params.nu;
+  m["convection"] = fc.convection;
+  m["max_cfl"] = max_cfl;
+  m["threads"] = omp_get_max_threads();
+  m["wall_s"] = wall;
+  m["ns_per_cell_step"] = solver.steps() > 0 ? 1e9 * wall / (double(solver.steps()) * grid.cells()) : 0;
+  m["average_from"] = fc.average_from;
+  if (!cd.empty()) {
+    double mcd = 0, mcl = 0, lo = cl[0], hi = cl[0];
+    for (std::size_t k = 0; k < cd.size(); ++k) {
+      mcd += cd[k];
+      mcl += cl[k];
+      lo = std::min(lo, cl[k]);
+      hi = std::max(hi, cl[k]);
+    }
+    m["CD_mean"] = mcd / cd.size();
+    m["CL_mean"] = mcl / cl.size();
+    m["CL_amplitude"] = 0.5 * (hi - lo);
+    m["CT_mean"] = -mcd / cd.size();
+    m["St"] = shedding_frequency(tt, cl) * fc.reference_length / U_ref;
+  }
+  write_file_atomic(out / "metrics.json", m.dump(2) + "\n");
+  log << status << " after " << solver.steps() << " steps in " << wall << " s\n";
+  return status == "finished" ? 0 : 3;
+}
+
+} // namespace wap
