@@ -20,6 +20,7 @@ FlowCase read_flow_case(TableReader& root) {
     c.u_inf = f.number("u_inf", c.u_inf, any);
     c.v_inf = f.number("v_inf", c.v_inf, any);
     c.convection = f.text("convection", c.convection, {"central", "quick"});
+    c.perturbation = f.number("perturbation", c.perturbation, {0.0, 10.0});
     f.finish();
     if (c.nu == 0.0 && std::hypot(c.u_inf, c.v_inf) == 0.0)
       throw InputError(f.where("nu") + " must be > 0 when the free stream is zero");
@@ -115,7 +116,8 @@ void write_flow_case(const FlowCase& c, toml::table& root) {
                                             {"nu", c.nu},
                                             {"u_inf", c.u_inf},
                                             {"v_inf", c.v_inf},
-                                            {"convection", c.convection}});
+                                            {"convection", c.convection},
+                                            {"perturbation", c.perturbation}});
   root.insert_or_assign("domain", toml::table{{"x_min", c.x_min},
                                               {"x_max", c.x_max},
                                               {"y_min", c.y_min},

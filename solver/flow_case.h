@@ -17,6 +17,9 @@ struct FlowCase {
   double nu = 0.0;    // kinematic viscosity; > 0 overrides re
   double u_inf = 1.0, v_inf = 0.0;
   std::string convection = "central";
+  // Initial transverse velocity bump (amplitude) 2 units downstream of the origin, to break
+  // the symmetry that otherwise delays vortex shedding for hundreds of time units.
+  double perturbation = 0.0;
   // [domain]
   double x_min = -10, x_max = 20, y_min = -10, y_max = 10;
   bool periodic_x = false, periodic_y = false;

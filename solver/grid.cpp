@@ -19,26 +19,38 @@ void finish_axis(Axis& ax) {
   }
 }
 
-// Widths growing from dx by `ratio`, scaled so they sum to `length` exactly.
-std::vector<double> stretched_widths(double length, double dx, double ratio) {
+// Widths h r, h r^2, ..., h r^m that sum to `length` exactly, with r <= ratio: m is the
+// fewest cells that can reach the edge at the full ratio, then r is found by bisection.
+// When even r = 1 overshoots (a short stretch), the cells are uniform, as close to h as fits.
+std::vector<double> stretched_widths(double length, double h, double ratio) {
   std::vector<double> w;
-  if (length <= 1e-12 * dx)
+  if (length <= 1e-9 * h)
     return w;
-  double sum = 0.0, next = dx * ratio;
-  while (sum + next < length) {
-    w.push_back(next);
-    sum += next;
-    next *= ratio;
+  auto series = [h](double r, int m) {
+    double s = 0.0, x = h;
+    for (int k = 0; k < m; ++k)
+      s += (x *= r);
+    return s;
+  };
+  int m = 1;
+  while (series(ratio, m) < length && m < 1000000)
+    ++m;
+  if (series(1.0, m) >= length) {
+    const int mu = std::max(1, static_cast<int>(std::lround(length / h)));
+    w.assign(mu, length / mu);
+    return w;
   }
-  // Either stretch the widths to fill the rest, or add one more cell and shrink them,
-  // whichever keeps the widths closest to the geometric series.
-  if (w.empty() || (length - sum) > 0.5 * next) {
-    w.push_back(next);
-    sum += next;
+  double lo = 1.0, hi = ratio;
+  for (int it = 0; it < 200; ++it) {
+    const double mid = 0.5 * (lo + hi);
+    (series(mid, m) < length ? lo : hi) = mid;
   }
-  const double scale = length / sum;
-  for (auto& x : w)
-    x *= scale;
+  double x = h;
+  for (int k = 0; k < m; ++k)
+    w.push_back(x *= hi);
+  const double scale = length / series(hi, m); // round-off only
+  for (auto& v : w)
+    v *= scale;
   return w;
 }
 } // namespace

@@ -69,6 +69,11 @@ int run_prescribed(const CaseConfig& c, const std::filesystem::path& out,
       << omp_get_max_threads() << " thread(s)\n";
   const auto t_start = std::chrono::steady_clock::now();
   FlowSolver solver(grid, params, shape.get());
+  if (fc.perturbation > 0)
+    solver.set_velocity([&](double x, double y) {
+      const double r2 = (x - 2.0) * (x - 2.0) + y * y;
+      return Vec2{U.x, U.y + fc.perturbation * std::exp(-r2)};
+    });
   log << "pressure matrix factored in " << solver.poisson_factor_seconds() << " s\n";
   std::ofstream ts(out / "timeseries.csv");
   ts.precision(12);

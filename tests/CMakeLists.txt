@@ -1,11 +1,14 @@
 include(GoogleTest)
 set(WAP_TEST_SOURCES
+  test_body.cpp
   test_config_reader.cpp
   test_cylinder.cpp
   test_flow.cpp
+  test_grid.cpp
   test_heave.cpp
   test_lev_model.cpp
   test_metrics.cpp
+  test_poisson.cpp
   test_random.cpp
   test_sea_state.cpp
   test_spectrum.cpp
