@@ -1,13 +1,17 @@
-// wap run CASE --out DIR: one simulation into a run directory (see solver/run.h).
+// wap run CASE --out DIR: one simulation into a run directory (see solver/run.h and
+// solver/wap_run.h). `wap run --resume DIR` continues a WAP run from its checkpoint.
 #include "case_config.h"
 #include "cli_util.h"
 #include "commands.h"
+#include "error.h"
 #include "run.h"
+#include "wap_run.h"
 
 #include <omp.h>
 #include <unistd.h>
 
 #include <chrono>
+#include <csignal>
 #include <cstdio>
 #include <iostream>
 #include <memory>
@@ -15,43 +19,97 @@
 namespace wap::cli {
 
 namespace {
+// The one piece of global state in wap: a signal handler can reach nothing else. It only
+// records the request; the run loop polls it, writes a checkpoint and returns.
+volatile std::sig_atomic_t g_stop_signal = 0;
+extern "C" void on_stop_signal(int sig) { g_stop_signal = sig; }
+
 struct RunOptions {
-  std::string case_file, out;
+  std::string case_file, out, resume;
   int threads = 0;
   bool quiet = false;
 };
+
+std::string eta_text(double s) {
+  char b[32];
+  if (s >= 3600)
+    std::snprintf(b, sizeof b, "%dh%02dm", int(s / 3600), int(s / 60) % 60);
+  else
+    std::snprintf(b, sizeof b, "%dm%02ds", int(s / 60), int(s) % 60);
+  return b;
+}
 } // namespace
 
 Action add_run(CLI::App& app) {
   auto o = std::make_shared<RunOptions>();
   CLI::App* cmd = app.add_subcommand("run", "One simulation of a case file into a run directory");
-  cmd->add_option("CASE", o->case_file, "Case file (TOML, see docs/cases.md)")
-      ->required()
-      ->check(CLI::ExistingFile);
+  auto* case_opt = cmd->add_option("CASE", o->case_file, "Case file (TOML, see docs/cases.md)")
+                       ->check(CLI::ExistingFile);
   cmd->add_option("--out", o->out, "Run directory (default: runs/<case name>)");
-  cmd->add_option("--threads", o->threads, "OpenMP threads (0: all cores)")->check(CLI::Range(0, 1024))->capture_default_str();
+  auto* resume_opt = cmd->add_option("--resume", o->resume,
+                                     "Continue the WAP run in this run directory from its checkpoint")
+                         ->check(CLI::ExistingDirectory);
+  resume_opt->excludes(case_opt);
+  cmd->add_option("--threads", o->threads, "OpenMP threads (0: all cores)")
+      ->check(CLI::Range(0, 1024))
+      ->capture_default_str();
   cmd->add_flag("--quiet", o->quiet, "No progress line even on a terminal");
   return [o]() {
-    const CaseConfig c = load_case(o->case_file);
+    if (o->case_file.empty() && o->resume.empty())
+      throw InputError("run: give a CASE file, or --resume RUN_DIR");
+    const bool resume = !o->resume.empty();
+    const CaseConfig c = load_case(resume ? o->resume + "/case.toml" : o->case_file);
     if (o->threads > 0)
       omp_set_num_threads(o->threads);
-    const std::string out = o->out.empty() ? "runs/" + c.name : o->out;
+    const std::string out = resume ? o->resume : (o->out.empty() ? "runs/" + c.name : o->out);
     const bool tty = !o->quiet && isatty(fileno(stderr));
     auto last = std::chrono::steady_clock::now() - std::chrono::seconds(10);
-    auto progress = [&](const RunProgress& p) {
+    auto should_print = [&](long long step, long long total) {
       if (!tty)
-        return;
+        return false;
       const auto now = std::chrono::steady_clock::now();
-      if (now - last < std::chrono::milliseconds(250) && p.step < p.total_steps)
-        return;
+      if (now - last < std::chrono::milliseconds(250) && step < total)
+        return false;
       last = now;
-      const double eta = p.step > 0 ? p.wall * (p.total_steps - p.step) / p.step : 0.0;
-      std::fprintf(stderr, "\r  step %lld/%lld  t = %.3f/%.3f  CD = %+.4f  CL = %+.4f  ETA %.0f s   ",
-                   p.step, p.total_steps, p.t, p.t_end, p.cd, p.cl, eta);
+      return true;
     };
-    const int rc = run_prescribed(c, out, progress);
-    if (tty)
-      std::fprintf(stderr, "\n");
+    int rc = 0;
+    if (c.wap) {
+      std::signal(SIGINT, on_stop_signal);
+      std::signal(SIGTERM, on_stop_signal);
+      RunControl ctl;
+      ctl.resume = resume;
+      ctl.stop_requested = [] { return g_stop_signal != 0; };
+      ctl.progress = [&](const WapProgress& p) {
+        if (!should_print(p.step, p.total_steps))
+          return;
+        const double eta = p.step > 0 ? p.wall * (p.total_steps - p.step) / p.step : 0.0;
+        std::fprintf(stderr,
+                     "\r  step %lld/%lld  t = %.2f/%.2f  CT = %+.3f (mean %+.3f)  theta = %+.3f  ETA %s   ",
+                     p.step, p.total_steps, p.t, p.t_end, p.CT, p.CT_mean, p.theta,
+                     eta_text(eta).c_str());
+      };
+      rc = run_wap(c, out, ctl);
+      if (tty)
+        std::fprintf(stderr, "\n");
+      if (rc == 4) {
+        std::cerr << "wap: stopped by signal " << g_stop_signal << "; checkpoint written. "
+                  << "Continue with: wap run --resume " << out << "\n";
+        return 130;
+      }
+    } else {
+      if (resume)
+        throw InputError("--resume: only WAP runs ([pitch] cases) keep checkpoints");
+      rc = run_prescribed(c, out, [&](const RunProgress& p) {
+        if (!should_print(p.step, p.total_steps))
+          return;
+        const double eta = p.step > 0 ? p.wall * (p.total_steps - p.step) / p.step : 0.0;
+        std::fprintf(stderr, "\r  step %lld/%lld  t = %.3f/%.3f  CD = %+.4f  CL = %+.4f  ETA %s   ",
+                     p.step, p.total_steps, p.t, p.t_end, p.cd, p.cl, eta_text(eta).c_str());
+      });
+      if (tty)
+        std::fprintf(stderr, "\n");
+    }
     std::cout << (rc == 0 ? "finished: " : "DIVERGED (see metrics.json): ") << out << "\n";
     return rc;
   };

@@ -7,6 +7,7 @@ add_library(wap_solver STATIC
   flow_case.cpp
   grid.cpp
   immersed_boundary.cpp
+  pitch.cpp
   poisson.cpp
   run.cpp
   case_config.cpp
@@ -16,6 +17,8 @@ add_library(wap_solver STATIC
   metrics.cpp
   sea_state.cpp
   spectrum.cpp
+  wap_case.cpp
+  wap_run.cpp
   wave_forcing.cpp
 )
 target_include_directories(wap_solver PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -22,13 +22,27 @@ CaseConfig parse_case(std::string_view text, const std::string& origin) {
   TableReader sea = top.section("sea_state");
   TableReader waves = top.section("waves");
   c.waves = read_wave_config(sea, waves);
-  for (const char* t : {"flow", "domain", "grid", "body", "motion", "time", "output"})
-    if (top.has(t)) {
-      c.flow = read_flow_case(top);
-      break;
-    }
-  if (!c.flow) // mark the flow tables as known so finish() does not refuse them
-    for (const char* t : {"flow", "domain", "grid", "body", "motion", "time", "output"})
+  const char* flow_tables[] = {"flow", "domain", "grid", "body", "motion", "time", "output"};
+  const char* wap_tables[] = {"pitch", "coupling", "simulation"};
+  std::string flow_seen, wap_seen;
+  for (const char* t : flow_tables)
+    if (top.has(t))
+      flow_seen = t;
+  for (const char* t : wap_tables)
+    if (top.has(t))
+      wap_seen = t;
+  if (!flow_seen.empty() && !wap_seen.empty())
+    throw InputError(top.where(wap_seen) + ": a case is either a generic flow ([" + flow_seen +
+                     "] ...) or a WAP run ([pitch], [coupling], [simulation]), not both");
+  if (!flow_seen.empty())
+    c.flow = read_flow_case(top);
+  else
+    for (const char* t : flow_tables) // known keys, so finish() does not refuse them
+      top.subtable(t);
+  if (!wap_seen.empty())
+    c.wap = read_wap_config(top);
+  else
+    for (const char* t : wap_tables)
       top.subtable(t);
   top.finish();
   return c;
@@ -53,6 +67,8 @@ toml::table to_toml(const CaseConfig& c) {
   root.insert_or_assign("waves", waves);
   if (c.flow)
     write_flow_case(*c.flow, root);
+  if (c.wap)
+    write_wap_config(*c.wap, root);
   return root;
 }
 

@@ -3,6 +3,7 @@
 // table is read by the reader of its concept, and `to_toml` writes the fully resolved case
 // (every default written out) for the run directory.
 #include "flow_case.h"
+#include "wap_case.h"
 #include "wave_forcing.h"
 
 #include <filesystem>
@@ -13,7 +14,8 @@ namespace wap {
 struct CaseConfig {
   std::string name = "case";
   WaveConfig waves;
-  std::optional<FlowCase> flow; // present when the file has any flow table
+  std::optional<FlowCase> flow; // a generic flow with prescribed motion ([flow], [body], ...)
+  std::optional<WapConfig> wap; // the paper's FSI run ([pitch], [coupling], [simulation])
   std::string directory = ".";  // the case file's folder, for relative paths in it
 };
 

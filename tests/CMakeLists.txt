@@ -8,10 +8,12 @@ set(WAP_TEST_SOURCES
   test_heave.cpp
   test_lev_model.cpp
   test_metrics.cpp
+  test_pitch.cpp
   test_poisson.cpp
   test_random.cpp
   test_sea_state.cpp
   test_spectrum.cpp
+  test_wap_run.cpp
 )
 add_executable(wap_tests ${WAP_TEST_SOURCES})
 target_link_libraries(wap_tests PRIVATE wap_solver GTest::gtest_main)

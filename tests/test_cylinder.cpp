@@ -56,3 +56,68 @@ TEST(Cylinder, Re40SteadyDragAndWake) {
   EXPECT_NEAR(r.L, 2.27, 0.25);
   EXPECT_NEAR(r.cl, 0.0, 0.02);
 }
+
+namespace {
+// Drag history of a cylinder at Re = 40: fixed in a unit stream, or moving at -1 through
+// fluid at rest (the same flow seen from another frame).
+std::vector<double> drag_history(bool moving, double dx, double T, double dt_out,
+                                 std::vector<double>& times) {
+  Grid g;
+  g.x = stretched_axis(-12, 10, -7.0, 3.0, dx, 1.06);
+  g.y = stretched_axis(-8, 8, -1.0, 1.0, dx, 1.06);
+  FlowParams p;
+  p.nu = 1.0 / 40;
+  const Vec2 U = moving ? Vec2{0, 0} : Vec2{1, 0};
+  p.freestream = [U](double) { return U; };
+  p.dt = stable_dt(g, p.nu, 1.5, 0.3);
+  auto shape = make_ellipse(0.5, 0.5, {0, 0});
+  FlowSolver s(g, p, shape.get());
+  std::vector<double> cd;
+  times.clear();
+  Pose pose;
+  if (moving)
+    pose.velocity = {-1, 0};
+  while (s.time() < T - 1e-9) {
+    if (moving)
+      pose.position = {-(s.time() + p.dt), 0};
+    s.step(pose);
+    times.push_back(s.time());
+    cd.push_back(2 * surface_forces(s, *shape, pose, pose.position).force.x);
+  }
+  (void)dt_out;
+  return cd;
+}
+} // namespace
+
+TEST(Cylinder, GalileanInvarianceAndNoFreshCellSpikes) {
+  std::vector<double> tf, tm;
+  const std::vector<double> fixed = drag_history(false, 0.05, 5.0, 0.0, tf);
+  const std::vector<double> moving = drag_history(true, 0.05, 5.0, 0.0, tm);
+  ASSERT_EQ(fixed.size(), moving.size());
+  // After start-up (t in [3, 5]) the mean drags agree within 2 %.
+  double mf = 0, mm = 0;
+  int n = 0;
+  for (std::size_t k = 0; k < tf.size(); ++k)
+    if (tf[k] >= 3.0) {
+      mf += fixed[k];
+      mm += moving[k];
+      ++n;
+    }
+  mf /= n;
+  mm /= n;
+  RecordProperty("cd_fixed", std::to_string(mf));
+  RecordProperty("cd_moving", std::to_string(mm));
+  EXPECT_NEAR(mm / mf, 1.0, 0.02) << mf << " " << mm;
+  // Spikes: deviation from a centred 21-step moving average, relative to the mean drag.
+  double worst = 0;
+  for (std::size_t k = 10; k + 10 < tm.size(); ++k) {
+    if (tm[k] < 3.0)
+      continue;
+    double avg = 0;
+    for (std::size_t l = k - 10; l <= k + 10; ++l)
+      avg += moving[l] / 21.0;
+    worst = std::max(worst, std::abs(moving[k] - avg));
+  }
+  RecordProperty("spike_fraction", std::to_string(worst / mm));
+  EXPECT_LT(worst / mm, 0.05) << worst;
+}

@@ -1,0 +1,134 @@
+#include "wap_case.h"
+
+#include "error.h"
+
+#include <cmath>
+#include <numbers>
+
+namespace wap {
+
+WapConfig read_wap_config(TableReader& root) {
+  WapConfig c;
+  {
+    TableReader p = root.section("pitch");
+    c.f_ratio = p.number("f_ratio", c.f_ratio, {0.01, 1000.0});
+    c.K = p.number("K", c.K, {0.0, 1e9});
+    c.inertia = p.number("inertia", c.inertia, {1e-4, 1e6});
+    c.pivot = p.number("pivot", c.pivot, {0.0, 1.0});
+    c.thickness = p.number("thickness", c.thickness, {0.01, 1.0});
+    c.damping = p.number("damping", c.damping, {0.0, 1e6});
+    c.theta_max = p.number("theta_max", c.theta_max, {0.0, 1.5});
+    p.finish();
+  }
+  {
+    TableReader k = root.section("coupling");
+    c.scheme = k.text("scheme", c.scheme, {"explicit", "iterative"});
+    c.tolerance = k.number("tolerance", c.tolerance, {1e-14, 1.0});
+    c.max_iterations = static_cast<int>(k.integer("max_iterations", c.max_iterations, 1, 1000));
+    k.finish();
+  }
+  {
+    TableReader s = root.section("simulation");
+    c.preset = s.text("preset", c.preset, {"coarse", "medium", "paper"});
+    c.re = s.number("re", c.re, {1.0, 1e7});
+    c.dx = s.number("dx", c.dx, {0.0, 0.5});
+    c.convection = s.text("convection", c.convection, {"", "central", "quick"});
+    c.cfl = s.number("cfl", c.cfl, {1e-3, 1.0});
+    c.transient_periods = s.number("transient_periods", c.transient_periods, {0.0, 1000.0});
+    c.averaging_periods = static_cast<int>(s.integer("averaging_periods", c.averaging_periods, 1, 1000));
+    c.ramp_time = s.number("ramp_time", c.ramp_time, {0.0, 1e4});
+    c.checkpoint_every = static_cast<int>(s.integer("checkpoint_every", c.checkpoint_every, 1, 100000000));
+    c.output_every = static_cast<int>(s.integer("output_every", c.output_every, 1, 1000000));
+    c.t_end = s.number("t_end", c.t_end, {0.0, 1e7});
+    s.finish();
+  }
+  return c;
+}
+
+void write_wap_config(const WapConfig& c, toml::table& root) {
+  root.insert_or_assign("pitch", toml::table{{"f_ratio", c.f_ratio},
+                                             {"K", c.K},
+                                             {"inertia", c.inertia},
+                                             {"pivot", c.pivot},
+                                             {"thickness", c.thickness},
+                                             {"damping", c.damping},
+                                             {"theta_max", c.theta_max}});
+  root.insert_or_assign("coupling", toml::table{{"scheme", c.scheme},
+                                                {"tolerance", c.tolerance},
+                                                {"max_iterations", c.max_iterations}});
+  root.insert_or_assign("simulation", toml::table{{"preset", c.preset},
+                                                  {"re", c.re},
+                                                  {"dx", c.dx},
+                                                  {"convection", c.convection},
+                                                  {"cfl", c.cfl},
+                                                  {"transient_periods", c.transient_periods},
+                                                  {"averaging_periods", c.averaging_periods},
+                                                  {"ramp_time", c.ramp_time},
+                                                  {"checkpoint_every", c.checkpoint_every},
+                                                  {"output_every", c.output_every},
+                                                  {"t_end", c.t_end}});
+}
+
+PresetGrid preset_grid(const std::string& preset) {
+  if (preset == "coarse")
+    return {0.025, 1.08, "quick"};
+  if (preset == "medium")
+    return {0.0125, 1.05, "quick"};
+  if (preset == "paper")
+    return {0.0045, 1.05, "central"};
+  throw InputError("simulation.preset: unknown preset '" + preset +
+                   "' (allowed: coarse, medium, paper)");
+}
+
+WapSetup make_wap_setup(const WaveConfig& waves, const WapConfig& w) {
+  WaveConfig wc = waves;
+  wc.ramp_time = w.ramp_time;
+  WapSetup s{make_wave_forcing(wc), 0, 0, 0, 0, 0, 0, {}};
+  s.f_theta = w.f_ratio * s.forcing.f_eff;
+  s.K = w.K > 0 ? w.K : w.inertia * std::pow(2 * std::numbers::pi * s.f_theta, 2);
+  if (w.K > 0)
+    s.f_theta = std::sqrt(s.K / w.inertia) / (2 * std::numbers::pi);
+  s.period = s.forcing.lines.period;
+  s.t_end = w.t_end > 0 ? w.t_end : (w.transient_periods + w.averaging_periods) * s.period;
+  // Heave range and peak speed, sampled finely over one period.
+  for (int i = 0; i <= 20000; ++i) {
+    const HeaveState h = s.forcing.heave.at(w.ramp_time + s.period * i / 20000.0);
+    s.h_max = std::max(s.h_max, std::abs(h.h));
+    s.hdot_max = std::max(s.hdot_max, std::abs(h.hdot));
+  }
+  const PresetGrid pg = preset_grid(w.preset);
+  FlowCase& f = s.flow;
+  f.re = w.re;
+  f.nu = 1.0 / w.re;
+  f.convection = w.convection.empty() ? pg.convection : w.convection;
+  // The paper's domain: 10 C x 13 C, leading edge 4.5 C from the inlet; pivot at x = 0.
+  f.x_min = -w.pivot - 4.5;
+  f.x_max = f.x_min + 10.0;
+  f.y_min = -6.5;
+  f.y_max = 6.5;
+  if (s.h_max + 0.8 > 6.0)
+    throw InputError("the heave range +-" + std::to_string(s.h_max) +
+                     " does not fit the 13 C high domain");
+  f.dx = w.dx > 0 ? w.dx : pg.dx;
+  f.stretch = pg.stretch;
+  f.box_x_min = -w.pivot - 0.25;
+  f.box_x_max = 1.0 - w.pivot + 0.75;
+  f.box_y_min = -(s.h_max + 0.6);
+  f.box_y_max = s.h_max + 0.6;
+  f.shape = "ellipse";
+  f.chord = 1.0;
+  f.thickness = w.thickness;
+  f.pivot = w.pivot;
+  f.t_end = s.t_end;
+  // Fixed step: free stream + peak heave speed + a trailing-edge pitch speed of 1.
+  f.u_max = 1.0 + s.hdot_max + 1.0;
+  f.cfl = w.cfl;
+  f.max_cfl = 1.0;
+  const double cells = ((f.box_x_max - f.box_x_min) / f.dx) * ((f.box_y_max - f.box_y_min) / f.dx);
+  if (cells > 5e7)
+    throw InputError("simulation.dx: the refined box needs " +
+                     std::to_string(static_cast<long long>(cells)) + " cells; the limit is 5e7");
+  return s;
+}
+
+} // namespace wap

@@ -1,0 +1,63 @@
+#pragma once
+// The paper's simulation: the elliptic foil (25:2, chord 1, pivot X_e from the leading edge)
+// heaving with a sea state's h(t) and pitching passively on a torsional spring.
+// Tables [pitch], [coupling], [simulation] of a case file; the grid and time step follow
+// from a resolution preset and the heave range.
+#include "config_reader.h"
+#include "flow_case.h"
+#include "wave_forcing.h"
+
+#include <string>
+
+namespace wap {
+
+struct WapConfig {
+  // [pitch]
+  double f_ratio = 5.0;   // f_theta / f_eff; K = I (2 pi f_ratio f_eff)^2
+  double K = 0.0;         // > 0: the stiffness directly (f_ratio then ignored)
+  double inertia = 0.28;  // I
+  double pivot = 0.1;     // X_e, from the leading edge, in chords
+  double thickness = 0.08;
+  double damping = 0.0;
+  double theta_max = 0.0; // rad; 0 = no limiter
+  // [coupling]
+  std::string scheme = "iterative"; // explicit | iterative
+  double tolerance = 1e-3;          // on C_M, relative to 1 + |C_M|
+  int max_iterations = 30;
+  // [simulation]
+  std::string preset = "coarse"; // coarse | medium | paper
+  double re = 1e4;
+  double dx = 0.0;               // > 0 overrides the preset's spacing
+  std::string convection;        // empty: the preset's
+  double cfl = 0.3;
+  double transient_periods = 1.0;
+  int averaging_periods = 1;
+  double ramp_time = 5.0;
+  int checkpoint_every = 2000; // steps
+  int output_every = 1;        // steps per timeseries row
+  double t_end = 0.0;          // > 0: stop here instead of after the periods (short checks)
+};
+
+WapConfig read_wap_config(TableReader& root);
+void write_wap_config(const WapConfig& c, toml::table& root);
+
+struct PresetGrid {
+  double dx, stretch;
+  std::string convection;
+};
+// coarse: dx 0.025, QUICK; medium: 0.0125, QUICK; paper: 0.0045 (the paper's), central.
+PresetGrid preset_grid(const std::string& preset);
+
+struct WapSetup {
+  WaveForcing forcing;
+  double f_theta = 0.0, K = 0.0;
+  double period = 0.0;   // averaging period (37.5 for the paper's discretisation)
+  double t_end = 0.0;
+  double h_max = 0.0, hdot_max = 0.0;
+  FlowCase flow; // the generated grid/body/time description (for the run directory)
+};
+
+// Everything a WAP run derives from its case: forcing, spring, grid, time step.
+WapSetup make_wap_setup(const WaveConfig& waves, const WapConfig& w);
+
+} // namespace wap

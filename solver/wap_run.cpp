@@ -1,0 +1,345 @@
+#include "wap_run.h"
+
+#include "atomic_file.h"
+#include "error.h"
+#include "forces.h"
+#include "lev_model.h"
+#include "metrics.h"
+#include "pitch.h"
+
+#include <nlohmann/json.hpp>
+#include <omp.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+
+namespace wap {
+
+namespace {
+namespace fs = std::filesystem;
+constexpr char kMagic[8] = {'W', 'A', 'P', 'C', 'K', 'P', 'T', '1'};
+
+// Everything besides the flow fields that a resumed run needs to continue bit for bit.
+struct RunState {
+  long long step = 0;
+  PitchState pitch;
+  double CM = 0.0;
+  long long ts_bytes = 0; // length of timeseries.csv at the checkpoint
+  double max_cfl = 0.0;
+  long long iterations = 0, max_iterations = 0, unconverged = 0;
+};
+
+void put(std::string& b, const void* p, std::size_t n) { b.append(static_cast<const char*>(p), n); }
+
+void write_checkpoint(const fs::path& dir, const RunState& r, const FlowSolver& flow,
+                      std::vector<double>& scratch) {
+  flow.save(scratch);
+  std::string b;
+  b.reserve(64 + scratch.size() * 8);
+  put(b, kMagic, 8);
+  const double head[] = {static_cast<double>(r.step), r.pitch.theta, r.pitch.omega, r.pitch.alpha,
+                         r.CM, static_cast<double>(r.ts_bytes), r.max_cfl,
+                         static_cast<double>(r.iterations), static_cast<double>(r.max_iterations),
+                         static_cast<double>(r.unconverged)};
+  put(b, head, sizeof head);
+  const std::uint64_t n = scratch.size();
+  put(b, &n, sizeof n);
+  put(b, scratch.data(), scratch.size() * sizeof(double));
+  fs::create_directories(dir);
+  write_file_atomic(dir / "state.bin", b);
+}
+
+RunState read_checkpoint(const fs::path& file, FlowSolver& flow) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in)
+    throw InputError("cannot resume: " + file.string() + " does not exist");
+  char magic[8];
+  double head[10];
+  std::uint64_t n = 0;
+  in.read(magic, 8);
+  in.read(reinterpret_cast<char*>(head), sizeof head);
+  in.read(reinterpret_cast<char*>(&n), sizeof n);
+  if (!in || std::memcmp(magic, kMagic, 8) != 0 || n > (1ULL << 34))
+    throw InputError("cannot resume: " + file.string() + " is not a wap checkpoint");
+  std::vector<double> data(n);
+  in.read(reinterpret_cast<char*>(data.data()), static_cast<std::streamsize>(n * sizeof(double)));
+  if (!in)
+    throw InputError("cannot resume: " + file.string() + " is truncated");
+  flow.load(data);
+  RunState r;
+  r.step = static_cast<long long>(head[0]);
+  r.pitch = {head[1], head[2], head[3]};
+  r.CM = head[4];
+  r.ts_bytes = static_cast<long long>(head[5]);
+  r.max_cfl = head[6];
+  r.iterations = static_cast<long long>(head[7]);
+  r.max_iterations = static_cast<long long>(head[8]);
+  r.unconverged = static_cast<long long>(head[9]);
+  return r;
+}
+
+std::string read_text(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// Columns t, CT, theta of timeseries.csv.
+void read_series(const fs::path& p, std::vector<double>& t, std::vector<double>& ct,
+                 std::vector<double>& th, std::vector<double>& cl) {
+  std::ifstream in(p);
+  std::string line;
+  std::getline(in, line);
+  while (std::getline(in, line)) {
+    double v[11];
+    std::istringstream s(line);
+    char comma;
+    for (int k = 0; k < 11; ++k) {
+      s >> v[k];
+      if (k < 10)
+        s >> comma;
+    }
+    if (!s)
+      continue;
+    t.push_back(v[0]);
+    th.push_back(v[4]);
+    ct.push_back(v[6]);
+    cl.push_back(v[7]);
+  }
+}
+} // namespace
+
+int run_wap(const CaseConfig& c, const fs::path& out, const RunControl& control) {
+  if (!c.wap)
+    throw InputError("the case '" + c.name + "' has no [pitch]/[simulation] tables");
+  const WapConfig& w = *c.wap;
+  const WapSetup s = make_wap_setup(c.waves, w);
+  const Grid grid = make_grid(s.flow);
+  const auto shape = make_shape(s.flow, c.directory);
+  FlowParams fp;
+  fp.nu = s.flow.nu;
+  fp.freestream = [](double) { return Vec2{1.0, 0.0}; };
+  fp.convection = s.flow.convection == "quick" ? Convection::quick : Convection::central;
+  fp.dt = stable_dt(grid, fp.nu, s.flow.u_max, w.cfl);
+  fp.max_cfl = s.flow.max_cfl;
+  const double dt = fp.dt;
+  const long long total = static_cast<long long>(std::ceil(s.t_end / dt - 1e-9));
+
+  std::ostringstream resolved;
+  resolved << "# resolved by wap: every default written out\n" << to_toml(c) << "\n";
+  const fs::path ts_path = out / "timeseries.csv", ck_dir = out / "checkpoint";
+  if (control.resume) {
+    if (!fs::exists(out / "case.toml") || read_text(out / "case.toml") != resolved.str())
+      throw InputError("cannot resume " + out.string() +
+                       ": its case.toml differs from this case (or is missing)");
+  } else {
+    std::error_code ec;
+    fs::create_directories(out, ec);
+    if (ec)
+      throw std::runtime_error("cannot create " + out.string() + ": " + ec.message());
+    fs::remove(out / "metrics.json", ec);
+    fs::remove_all(ck_dir, ec);
+    write_file_atomic(out / "case.toml", resolved.str());
+  }
+  std::ofstream log(out / "log.txt", control.resume ? std::ios::app : std::ios::trunc);
+  const auto wall0 = std::chrono::steady_clock::now();
+  FlowSolver flow(grid, fp, shape.get());
+  RunState r;
+  std::vector<double> snapshot, scratch;
+  if (control.resume) {
+    r = read_checkpoint(ck_dir / "state.bin", flow);
+    fs::resize_file(ts_path, static_cast<std::uintmax_t>(r.ts_bytes));
+    log << "resumed at step " << r.step << "\n";
+  } else {
+    std::ofstream(ts_path) << "t,h,hdot,hddot,theta,thetadot,CT,CL,CM,cfl,iterations\n";
+    r.ts_bytes = static_cast<long long>(fs::file_size(ts_path));
+  }
+  log << "case " << c.name << ": preset " << w.preset << ", grid " << grid.nx() << " x "
+      << grid.ny() << " = " << grid.cells() << " cells, dx " << s.flow.dx << ", dt " << dt
+      << ", " << total << " steps, convection " << s.flow.convection << ", coupling "
+      << w.scheme << ", St_w " << s.forcing.St_w << ", f_eff " << s.forcing.f_eff << ", K " << s.K
+      << ", " << omp_get_max_threads() << " thread(s)\n";
+  std::ofstream ts(ts_path, std::ios::app);
+  ts.precision(12);
+  const PitchParams pp{w.inertia, s.K, w.damping, w.theta_max};
+  std::string status = "finished", message;
+  WapProgress pr;
+  pr.total_steps = total;
+  pr.t_end = s.t_end;
+  double ct_sum = 0.0;
+  long long ct_n = 0;
+  try {
+    for (long long n = r.step; n < total; ++n) {
+      if (control.stop_requested && control.stop_requested()) {
+        ts.flush();
+        r.ts_bytes = static_cast<long long>(fs::file_size(ts_path));
+        write_checkpoint(ck_dir, r, flow, scratch);
+        log << "stopped on request at step " << n << "; checkpoint written\n";
+        return 4;
+      }
+      const HeaveState h = s.forcing.heave.at(static_cast<double>(n + 1) * dt);
+      auto pose_for = [&](const PitchState& q) {
+        Pose p;
+        p.position = {0.0, h.h};
+        p.velocity = {0.0, h.hdot};
+        p.acceleration = {0.0, h.hddot};
+        p.angle = q.theta;
+        p.omega = q.omega;
+        p.alpha = q.alpha;
+        return p;
+      };
+      PitchState next = pitch_step(pp, r.pitch, dt, r.CM);
+      Pose pose = pose_for(next);
+      StepStats st;
+      Forces f;
+      int iters = 1;
+      if (w.scheme == "explicit") {
+        st = flow.step(pose);
+        f = surface_forces(flow, *shape, pose, pose.position);
+      } else {
+        // Sub-iterations on the moment with Aitken's dynamic relaxation (Kuettler & Wall).
+        flow.save(snapshot);
+        double cm_guess = r.CM, relax = 0.5, res_prev = 0.0;
+        bool converged = false;
+        for (iters = 1; iters <= w.max_iterations; ++iters) {
+          if (iters > 1) {
+            flow.load(snapshot);
+            next = pitch_step(pp, r.pitch, dt, cm_guess);
+            pose = pose_for(next);
+          }
+          st = flow.step(pose);
+          f = surface_forces(flow, *shape, pose, pose.position);
+          // Converged when the moment the structure was advanced with is the moment the
+          // flow returns at the end of the step (relative to 1 + |C_M|).
+          const double cm_new = 2.0 * f.moment;
+          const double cm_used = iters > 1 ? cm_guess : r.CM;
+          if (std::abs(cm_new - cm_used) <= w.tolerance * (1.0 + std::abs(cm_new))) {
+            converged = true;
+            break;
+          }
+          if (iters == 1)
+            cm_guess = r.CM;
+          const double res = cm_new - cm_guess;
+          if (iters > 1 && res != res_prev)
+            relax = std::clamp(-relax * res_prev / (res - res_prev), -2.0, 2.0);
+          cm_guess += relax * res;
+          res_prev = res;
+        }
+        iters = std::min(iters, w.max_iterations);
+        if (!converged)
+          ++r.unconverged;
+      }
+      r.pitch = next;
+      r.CM = 2.0 * f.moment;
+      r.step = n + 1;
+      r.max_cfl = std::max(r.max_cfl, st.cfl);
+      r.iterations += iters;
+      r.max_iterations = std::max<long long>(r.max_iterations, iters);
+      const double CT = -2.0 * f.force.x, CL = 2.0 * f.force.y;
+      if (!std::isfinite(CT) || !std::isfinite(r.CM) || !std::isfinite(next.theta))
+        throw DivergenceError("the forces or the pitch became NaN at t = " +
+                              std::to_string(flow.time()));
+      if (r.step % w.output_every == 0 || r.step == total)
+        ts << flow.time() << "," << h.h << "," << h.hdot << "," << h.hddot << "," << next.theta
+           << "," << next.omega << "," << CT << "," << CL << "," << r.CM << "," << st.cfl << ","
+           << iters << "\n";
+      if (r.step % w.checkpoint_every == 0 && r.step < total) {
+        ts.flush();
+        r.ts_bytes = static_cast<long long>(fs::file_size(ts_path));
+        write_checkpoint(ck_dir, r, flow, scratch);
+      }
+      ct_sum += CT;
+      ++ct_n;
+      pr.step = r.step;
+      pr.t = flow.time();
+      pr.CT = CT;
+      pr.CT_mean = ct_sum / ct_n;
+      pr.theta = next.theta;
+      pr.wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+      if (control.progress)
+        control.progress(pr);
+    }
+  } catch (const DivergenceError& e) {
+    status = "diverged";
+    message = e.what();
+    log << "diverged: " << message << " (the last checkpoint is kept)\n";
+  }
+  ts.close();
+  if (!ts)
+    throw std::runtime_error("cannot write " + ts_path.string() + " (disk full?)");
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+
+  std::vector<double> t, ct, th, cl;
+  read_series(ts_path, t, ct, th, cl);
+  nlohmann::json m;
+  m["status"] = status;
+  if (!message.empty())
+    m["message"] = message;
+  m["case"] = c.name;
+  m["forcing"] = c.waves.forcing;
+  m["realization"] = c.waves.realization;
+  m["seed"] = c.waves.seed;
+  m["St_w"] = s.forcing.St_w;
+  m["f_eff"] = s.forcing.f_eff;
+  m["E_total"] = s.forcing.E_total;
+  m["lambda_E"] = s.forcing.lambda_E && std::isfinite(*s.forcing.lambda_E)
+                      ? nlohmann::json(*s.forcing.lambda_E)
+                      : nlohmann::json(nullptr);
+  m["f_ratio"] = w.K > 0 ? s.f_theta / s.forcing.f_eff : w.f_ratio;
+  m["f_theta"] = s.f_theta;
+  m["K"] = s.K;
+  m["I"] = w.inertia;
+  m["period"] = s.period;
+  m["transient"] = w.transient_periods * s.period;
+  m["ramp_time"] = w.ramp_time;
+  std::vector<std::string> warnings;
+  if (t.size() >= 2) {
+    const CycleMetrics cm = cycle_metrics(t, ct, th, w.transient_periods * s.period, s.period);
+    m["n_cycles"] = cm.n_cycles();
+    m["CT_mean_per_cycle"] = cm.CT_mean;
+    m["theta0_per_cycle"] = cm.theta0;
+    if (cm.n_cycles() > 0) {
+      m["CT_mean"] = cm.CT_mean_all;
+      m["theta0"] = cm.theta0_all;
+    } else {
+      warnings.push_back("no whole averaging period after the transient");
+    }
+    double cl_mean = 0;
+    for (double v : cl)
+      cl_mean += v / static_cast<double>(cl.size());
+    m["CL_mean"] = cl_mean;
+  }
+  const LevPrediction lev = lev_model(s.forcing.St_w);
+  m["lev_theta0_opt"] = lev.theta0_opt;
+  m["lev_CT_opt"] = lev.CT_opt;
+  m["lev_CT_opt_ueff2"] = lev.CT_opt_ueff2;
+  m["preset"] = w.preset;
+  m["convection"] = s.flow.convection;
+  m["cells"] = grid.cells();
+  m["nx"] = grid.nx();
+  m["ny"] = grid.ny();
+  m["dx"] = s.flow.dx;
+  m["dt"] = dt;
+  m["steps"] = r.step;
+  m["max_cfl"] = r.max_cfl;
+  m["coupling"] = {{"scheme", w.scheme},
+                   {"mean_iterations", r.step > 0 ? double(r.iterations) / r.step : 0.0},
+                   {"max_iterations", r.max_iterations},
+                   {"unconverged_steps", r.unconverged}};
+  if (r.unconverged > 0)
+    warnings.push_back("coupling not converged in " + std::to_string(r.unconverged) + " steps");
+  m["warnings"] = warnings;
+  m["performance"] = {{"wall_s", wall},
+                      {"threads", omp_get_max_threads()},
+                      {"ns_per_cell_step",
+                       r.step > 0 ? 1e9 * wall / (double(r.iterations) * grid.cells()) : 0.0}};
+  write_file_atomic(out / "metrics.json", m.dump(2) + "\n");
+  log << status << " at step " << r.step << " (" << wall << " s this session)\n";
+  return status == "finished" ? 0 : 3;
+}
+
+} // namespace wap
