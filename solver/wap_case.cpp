@@ -18,6 +18,7 @@ WapConfig read_wap_config(TableReader& root) {
     c.thickness = p.number("thickness", c.thickness, {0.01, 1.0});
     c.damping = p.number("damping", c.damping, {0.0, 1e6});
     c.theta_max = p.number("theta_max", c.theta_max, {0.0, 1.5});
+    c.initial_angle = p.number("initial_angle", c.initial_angle, {-1.5, 1.5});
     p.finish();
   }
   {
@@ -52,7 +53,8 @@ void write_wap_config(const WapConfig& c, toml::table& root) {
                                              {"pivot", c.pivot},
                                              {"thickness", c.thickness},
                                              {"damping", c.damping},
-                                             {"theta_max", c.theta_max}});
+                                             {"theta_max", c.theta_max},
+                                             {"initial_angle", c.initial_angle}});
   root.insert_or_assign("coupling", toml::table{{"scheme", c.scheme},
                                                 {"tolerance", c.tolerance},
                                                 {"max_iterations", c.max_iterations}});
@@ -84,6 +86,8 @@ WapSetup make_wap_setup(const WaveConfig& waves, const WapConfig& w) {
   WaveConfig wc = waves;
   wc.ramp_time = w.ramp_time;
   WapSetup s{make_wave_forcing(wc), 0, 0, 0, 0, 0, 0, {}};
+  if (s.forcing.f_eff <= 0.0 && w.K <= 0.0)
+    throw InputError("pitch.K must be given (> 0) when there is no heave (sea_state.forcing = 'none')");
   s.f_theta = w.f_ratio * s.forcing.f_eff;
   s.K = w.K > 0 ? w.K : w.inertia * std::pow(2 * std::numbers::pi * s.f_theta, 2);
   if (w.K > 0)

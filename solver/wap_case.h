@@ -20,6 +20,7 @@ struct WapConfig {
   double thickness = 0.08;
   double damping = 0.0;
   double theta_max = 0.0; // rad; 0 = no limiter
+  double initial_angle = 0.0; // rad at t = 0 (the paper starts from 0)
   // [coupling]
   std::string scheme = "iterative"; // explicit | iterative
   double tolerance = 1e-3;          // on C_M, relative to 1 + |C_M|

@@ -155,6 +155,8 @@ int run_wap(const CaseConfig& c, const fs::path& out, const RunControl& control)
     fs::resize_file(ts_path, static_cast<std::uintmax_t>(r.ts_bytes));
     log << "resumed at step " << r.step << "\n";
   } else {
+    r.pitch.theta = w.initial_angle;
+    r.pitch.alpha = -s.K * w.initial_angle / w.inertia;
     std::ofstream(ts_path) << "t,h,hdot,hddot,theta,thetadot,CT,CL,CM,cfl,iterations\n";
     r.ts_bytes = static_cast<long long>(fs::file_size(ts_path));
   }
@@ -289,7 +291,7 @@ int run_wap(const CaseConfig& c, const fs::path& out, const RunControl& control)
   m["lambda_E"] = s.forcing.lambda_E && std::isfinite(*s.forcing.lambda_E)
                       ? nlohmann::json(*s.forcing.lambda_E)
                       : nlohmann::json(nullptr);
-  m["f_ratio"] = w.K > 0 ? s.f_theta / s.forcing.f_eff : w.f_ratio;
+  m["f_ratio"] = w.K > 0 ? (s.forcing.f_eff > 0 ? s.f_theta / s.forcing.f_eff : 0.0) : w.f_ratio;
   m["f_theta"] = s.f_theta;
   m["K"] = s.K;
   m["I"] = w.inertia;

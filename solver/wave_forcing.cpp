@@ -9,7 +9,7 @@ namespace wap {
 WaveConfig read_wave_config(TableReader& s, TableReader& w) {
   WaveConfig c;
   const Range nonneg{0.0}, positive{0.0, Range{}.hi, true}, gamma{1.0};
-  c.forcing = s.text("forcing", c.forcing, {"bimodal", "unimodal", "sinusoid"});
+  c.forcing = s.text("forcing", c.forcing, {"bimodal", "unimodal", "sinusoid", "none"});
   c.hs_swell = s.number("hs_swell", c.hs_swell, nonneg);
   c.hs_wind = s.number("hs_wind", c.hs_wind, nonneg);
   c.fp_swell = s.number("fp_swell", c.fp_swell, positive);
@@ -34,7 +34,7 @@ WaveConfig read_wave_config(TableReader& s, TableReader& w) {
   if (c.f_cut < c.df)
     throw InputError(w.where("f_cut") + " must be >= waves.df (at least one bin)");
   w.finish();
-  if (c.forcing != "unimodal" && c.hs_swell + c.hs_wind <= 0.0)
+  if ((c.forcing == "bimodal" || c.forcing == "sinusoid") && c.hs_swell + c.hs_wind <= 0.0)
     throw InputError(s.where("hs_swell") + ": hs_swell and hs_wind cannot both be 0");
   return c;
 }
@@ -71,6 +71,11 @@ WaveForcing make_wave_forcing(const WaveConfig& c) {
                                   c.gamma_wind));
   }
   LineSpectrum lines = sea->discretise(disc);
+  if (c.forcing == "none") { // no heave: a foil in a steady stream (checks, free pitching)
+    WaveForcing none{sea, LineSpectrum{{}, {}, 1.0 / c.df}, HeaveSignal({{}, {}, 1.0 / c.df}, {}),
+                     0.0, std::nullopt, 0.0, 0.0};
+    return none;
+  }
   if (c.forcing == "sinusoid") {
     const double f = sea->f_eff();
     lines = c.match == "energy" ? sinusoid_same_energy(f, sea->E_total())

@@ -13,7 +13,7 @@ namespace wap {
 
 struct WaveConfig {
   // [sea_state]
-  std::string forcing = "bimodal"; // bimodal | unimodal | sinusoid
+  std::string forcing = "bimodal"; // bimodal | unimodal | sinusoid | none (no heave)
   double hs_swell = 1.5, hs_wind = 0.5;
   double fp_swell = 0.05, fp_wind = 0.16;
   double gamma_swell = 1.2, gamma_wind = 3.3;

@@ -85,3 +85,47 @@ TEST(WapRun, ResumeRefusesADifferentCase) {
   EXPECT_THROW(run_wap(other, dir, resume), InputError);
   fs::remove_all(dir);
 }
+
+TEST(WapRun, FreelyPitchingFoilInAUniformStreamGainsNoEnergy) {
+  // No heave, the foil released at 0.1 rad on its spring: the fluid can only take energy.
+  const CaseConfig c = parse_case(R"(
+name = "free_pitch"
+[sea_state]
+forcing = "none"
+[pitch]
+K = 2.76
+initial_angle = 0.1
+[simulation]
+preset = "coarse"
+dx = 0.05
+re = 1000
+ramp_time = 0
+t_end = 6.0
+)", "free.toml");
+  const fs::path dir = fs::temp_directory_path() / ("wap_free_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  ASSERT_EQ(run_wap(c, dir, {}), 0);
+  std::ifstream in(dir / "timeseries.csv");
+  std::string line;
+  std::getline(in, line);
+  const double I = 0.28, K = 2.76, E0 = 0.5 * K * 0.01;
+  double e_late = 0, theta_min = 1, theta_max = -1;
+  int rows = 0;
+  while (std::getline(in, line)) {
+    std::vector<double> v;
+    std::stringstream s(line);
+    for (std::string cell; std::getline(s, cell, ',');)
+      v.push_back(std::stod(cell));
+    const double e = 0.5 * I * v[5] * v[5] + 0.5 * K * v[4] * v[4];
+    if (v[0] > 3.0)
+      e_late = std::max(e_late, e);
+    theta_min = std::min(theta_min, v[4]);
+    theta_max = std::max(theta_max, v[4]);
+    ++rows;
+  }
+  EXPECT_GT(rows, 100);
+  EXPECT_LT(e_late, E0);        // no gain
+  EXPECT_LT(theta_min, 0.05);   // it did swing back
+  EXPECT_LE(theta_max, 0.1 + 1e-6);
+  fs::remove_all(dir);
+}
