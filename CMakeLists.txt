@@ -28,6 +28,7 @@ find_package(nlohmann_json REQUIRED)
 find_package(CLI11 REQUIRED)
 
 add_subdirectory(solver)
+add_subdirectory(render)
 add_subdirectory(app)
 
 if(WAP_TESTS)

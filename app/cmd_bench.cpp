@@ -20,6 +20,7 @@ struct BenchOptions {
   long cells = 262144;
   int steps = 20, warmup = 5, samples = 3, threads = 0;
   bool json = false;
+  std::string convection = "quick";
 };
 } // namespace
 
@@ -34,6 +35,9 @@ Action add_bench(CLI::App& app) {
   cmd->add_option("--warmup", o->warmup, "Untimed steps first")->check(CLI::Range(0, 100000))->capture_default_str();
   cmd->add_option("--samples", o->samples, "Samples; the fastest is reported")->check(CLI::Range(1, 100))->capture_default_str();
   cmd->add_option("--threads", o->threads, "OpenMP threads (0: all cores)")->check(CLI::Range(0, 1024))->capture_default_str();
+  cmd->add_option("--convection", o->convection, "central or quick")
+      ->check(CLI::IsMember({"central", "quick"}))
+      ->capture_default_str();
   cmd->add_flag("--json", o->json, "Print JSON: cells, steps, threads, ns_per_cell_step, breakdown");
   return [o]() {
     if (o->threads > 0)
@@ -49,17 +53,21 @@ Action add_bench(CLI::App& app) {
     p.nu = 1e-4;
     p.dt = stable_dt(g, p.nu, 2.0, 0.3);
     p.max_cfl = 5.0;
+    p.convection = o->convection == "quick" ? Convection::quick : Convection::central;
     auto foil = make_ellipse(0.5, 0.04, {0.4, 0.0});
     FlowSolver s(g, p, foil.get());
+    // The foil starts from rest (1 - cos profiles): an impulsive start at incidence puts a
+    // singular flow round the sharp trailing edge that fine grids do not survive, and that no
+    // WAP run (which ramps its heave) sees.
     auto pose_at = [](double t) {
       Pose q;
-      const double w = 2 * M_PI * 0.5;
-      q.position = {0.0, 0.25 * std::sin(w * t)};
-      q.velocity = {0.0, 0.25 * w * std::cos(w * t)};
-      q.acceleration = {0.0, -0.25 * w * w * std::sin(w * t)};
-      q.angle = 0.3 * std::sin(w * t + 1.0);
-      q.omega = 0.3 * w * std::cos(w * t + 1.0);
-      q.alpha = -0.3 * w * w * std::sin(w * t + 1.0);
+      const double w = 2 * M_PI * 0.5, c = std::cos(w * t), s = std::sin(w * t);
+      q.position = {0.0, 0.25 * (1 - c)};
+      q.velocity = {0.0, 0.25 * w * s};
+      q.acceleration = {0.0, 0.25 * w * w * c};
+      q.angle = 0.3 * (1 - c);
+      q.omega = 0.3 * w * s;
+      q.alpha = 0.3 * w * w * c;
       return q;
     };
     auto advance = [&] {
@@ -93,6 +101,7 @@ Action add_bench(CLI::App& app) {
                        {"steps", o->steps},
                        {"samples", o->samples},
                        {"threads", threads},
+                       {"convection", o->convection},
                        {"ns_per_cell_step", ns},
                        {"breakdown_ns_per_cell_step",
                         {{"advection_diffusion", best_split.rhs * per},

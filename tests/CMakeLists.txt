@@ -11,12 +11,14 @@ set(WAP_TEST_SOURCES
   test_pitch.cpp
   test_poisson.cpp
   test_random.cpp
+  test_render.cpp
   test_sea_state.cpp
   test_spectrum.cpp
   test_wap_run.cpp
 )
 add_executable(wap_tests ${WAP_TEST_SOURCES})
-target_link_libraries(wap_tests PRIVATE wap_solver GTest::gtest_main)
+target_link_libraries(wap_tests PRIVATE wap_render wap_solver GTest::gtest_main)
+set_target_properties(wap_tests PROPERTIES ENABLE_EXPORTS ON)
 target_compile_definitions(wap_tests PRIVATE
   WAP_SOURCE_DIR="${PROJECT_SOURCE_DIR}" WAP_BINARY="$<TARGET_FILE:wap>")
 gtest_discover_tests(wap_tests DISCOVERY_TIMEOUT 60)
