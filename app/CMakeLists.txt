@@ -3,6 +3,7 @@ add_executable(wap
   cmd_bench.cpp
   cmd_demo.cpp
   cmd_levbm.cpp
+  cmd_render.cpp
   cmd_run.cpp
   cmd_sea_state.cpp
 )

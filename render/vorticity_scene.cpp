@@ -176,10 +176,12 @@ Image VorticityRenderer::render(const VorticityFrame& f) {
 
   // Parallel projection fitting the view box (centred on the body when following).
   auto [x0, x1, y0, y1] = options_.view;
-  if (options_.follow && !f.outline.empty()) {
+  if (options_.follow != SceneOptions::Follow::none && !f.outline.empty()) {
     const double hx = 0.5 * (x1 - x0), hy = 0.5 * (y1 - y0);
-    x0 = cx - hx;
-    x1 = cx + hx;
+    if (options_.follow == SceneOptions::Follow::both) {
+      x0 = cx - hx;
+      x1 = cx + hx;
+    }
     y0 = cy - hy;
     y1 = cy + hy;
   }

@@ -22,7 +22,9 @@ struct SceneOptions {
   int width = 1280, height = 720;
   double range = 20.0;                          // colormap [-range, range]
   std::array<double, 4> view{-1.0, 4.0, -1.6, 1.6}; // x0, x1, y0, y1 shown
-  bool follow = false; // centre the view on the body's centroid (keeps the view's size)
+  // none: the view box as given; heave: its y centred on the body (the paper's frames
+  // follow the heaving foil); both: x and y centred on the body.
+  enum class Follow { none, heave, both } follow = Follow::none;
   bool colorbar = true;
 };
 

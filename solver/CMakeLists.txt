@@ -2,6 +2,7 @@
 add_library(wap_solver STATIC
   atomic_file.cpp
   body.cpp
+  field_output.cpp
   flow.cpp
   forces.cpp
   flow_case.cpp

@@ -348,6 +348,18 @@ double FlowSolver::pressure_at(Vec2 x) const {
          (1 - wx) * wy * p_(i, j + 1) + wx * wy * p_(i + 1, j + 1);
 }
 
+void FlowSolver::vorticity_at_corners(std::vector<float>& out) const {
+  const int nx = grid_.nx(), ny = grid_.ny();
+  out.resize(static_cast<std::size_t>(nx + 1) * (ny + 1));
+#pragma omp parallel for schedule(static)
+  for (int j = 0; j <= ny; ++j)
+    for (int i = 0; i <= nx; ++i) {
+      const double dvdx = (v_(i, j) - v_(i - 1, j)) / (XC(i) - XC(i - 1));
+      const double dudy = (u_(i, j) - u_(i, j - 1)) / (YC(j) - YC(j - 1));
+      out[i + static_cast<std::size_t>(j) * (nx + 1)] = static_cast<float>(dvdx - dudy);
+    }
+}
+
 void FlowSolver::save(std::vector<double>& out) const {
   out.clear();
   out.push_back(t_);

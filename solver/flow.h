@@ -68,6 +68,9 @@ public:
   // Velocity and pressure at any point (bilinear on each staggered lattice).
   Vec2 velocity_at(Vec2 x) const;
   double pressure_at(Vec2 x) const;
+  // omega_z = dv/dx - du/dy at the grid points (cell corners), (nx + 1) (ny + 1), x fastest:
+  // the natural place of vorticity on a staggered grid.
+  void vorticity_at_corners(std::vector<float>& out) const;
   double poisson_factor_seconds() const { return poisson_.factor_seconds(); }
 
   // Time spent per part since construction (seconds): advection/diffusion, IB, Poisson.

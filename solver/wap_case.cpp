@@ -41,6 +41,11 @@ WapConfig read_wap_config(TableReader& root) {
     c.checkpoint_every = static_cast<int>(s.integer("checkpoint_every", c.checkpoint_every, 1, 100000000));
     c.output_every = static_cast<int>(s.integer("output_every", c.output_every, 1, 1000000));
     c.t_end = s.number("t_end", c.t_end, {0.0, 1e7});
+    c.fields_every = s.number("fields_every", c.fields_every, {0.0, 1e6});
+    c.fields_x_min = s.number("fields_x_min", c.fields_x_min, {-100.0, 100.0});
+    c.fields_x_max = s.number("fields_x_max", c.fields_x_max, {-100.0, 100.0});
+    c.fields_y_min = s.number("fields_y_min", c.fields_y_min, {-100.0, 100.0});
+    c.fields_y_max = s.number("fields_y_max", c.fields_y_max, {-100.0, 100.0});
     s.finish();
   }
   return c;
@@ -68,7 +73,12 @@ void write_wap_config(const WapConfig& c, toml::table& root) {
                                                   {"ramp_time", c.ramp_time},
                                                   {"checkpoint_every", c.checkpoint_every},
                                                   {"output_every", c.output_every},
-                                                  {"t_end", c.t_end}});
+                                                  {"t_end", c.t_end},
+                                                  {"fields_every", c.fields_every},
+                                                  {"fields_x_min", c.fields_x_min},
+                                                  {"fields_x_max", c.fields_x_max},
+                                                  {"fields_y_min", c.fields_y_min},
+                                                  {"fields_y_max", c.fields_y_max}});
 }
 
 PresetGrid preset_grid(const std::string& preset) {

@@ -37,6 +37,9 @@ struct WapConfig {
   int checkpoint_every = 2000; // steps
   int output_every = 1;        // steps per timeseries row
   double t_end = 0.0;          // > 0: stop here instead of after the periods (short checks)
+  double fields_every = 0.0;   // simulated time between field outputs; 0 = none
+  double fields_x_min = -1.5, fields_x_max = 4.5; // crop box of the field files
+  double fields_y_min = 0.0, fields_y_max = 0.0;  // both 0: the heave range +- 1.5
 };
 
 WapConfig read_wap_config(TableReader& root);

@@ -30,6 +30,7 @@ struct RunState {
   long long ts_bytes = 0; // length of timeseries.csv at the checkpoint
   double max_cfl = 0.0;
   long long iterations = 0, max_iterations = 0, unconverged = 0;
+  long long field_index = 0; // outputs written so far; the next is due at index * interval
 };
 
 void put(std::string& b, const void* p, std::size_t n) { b.append(static_cast<const char*>(p), n); }
@@ -43,7 +44,7 @@ void write_checkpoint(const fs::path& dir, const RunState& r, const FlowSolver& 
   const double head[] = {static_cast<double>(r.step), r.pitch.theta, r.pitch.omega, r.pitch.alpha,
                          r.CM, static_cast<double>(r.ts_bytes), r.max_cfl,
                          static_cast<double>(r.iterations), static_cast<double>(r.max_iterations),
-                         static_cast<double>(r.unconverged)};
+                         static_cast<double>(r.unconverged), static_cast<double>(r.field_index)};
   put(b, head, sizeof head);
   const std::uint64_t n = scratch.size();
   put(b, &n, sizeof n);
@@ -57,7 +58,7 @@ RunState read_checkpoint(const fs::path& file, FlowSolver& flow) {
   if (!in)
     throw InputError("cannot resume: " + file.string() + " does not exist");
   char magic[8];
-  double head[10];
+  double head[11];
   std::uint64_t n = 0;
   in.read(magic, 8);
   in.read(reinterpret_cast<char*>(head), sizeof head);
@@ -78,6 +79,7 @@ RunState read_checkpoint(const fs::path& file, FlowSolver& flow) {
   r.iterations = static_cast<long long>(head[7]);
   r.max_iterations = static_cast<long long>(head[8]);
   r.unconverged = static_cast<long long>(head[9]);
+  r.field_index = static_cast<long long>(head[10]);
   return r;
 }
 
@@ -168,6 +170,41 @@ int run_wap(const CaseConfig& c, const fs::path& out, const RunControl& control)
   std::ofstream ts(ts_path, std::ios::app);
   ts.precision(12);
   const PitchParams pp{w.inertia, s.K, w.damping, w.theta_max};
+  // Field outputs at constant simulated-time spacing (smooth movies), from t = 0.
+  const bool write_fields = w.fields_every > 0;
+  const double field_interval =
+      write_fields ? w.fields_every : (control.on_fields ? control.stream_interval : 0.0);
+  CropBox crop{w.fields_x_min, w.fields_x_max, w.fields_y_min, w.fields_y_max};
+  if (crop.y0 == 0.0 && crop.y1 == 0.0) {
+    crop.y0 = -(s.h_max + 1.5);
+    crop.y1 = s.h_max + 1.5;
+  }
+  std::vector<std::pair<double, std::string>> field_list, body_list;
+  if (control.resume && write_fields) {
+    field_list = read_pvd(out / "fields.pvd");
+    body_list = read_pvd(out / "body.pvd");
+    field_list.resize(std::min<std::size_t>(field_list.size(), r.field_index));
+    body_list.resize(std::min<std::size_t>(body_list.size(), r.field_index));
+  }
+  auto output_fields = [&](const Pose& pose, const HeaveState& h, const PitchState& q, double CT) {
+    FieldSnapshot snap = take_snapshot(flow, shape.get(), pose, crop);
+    snap.h = h.h;
+    snap.theta = q.theta;
+    snap.CT = CT;
+    if (write_fields) {
+      const int k = static_cast<int>(r.field_index);
+      write_snapshot(out, k, snap);
+      char name[32];
+      std::snprintf(name, sizeof name, "%06d", k);
+      field_list.emplace_back(snap.t, std::string("fields/") + name + ".vtr");
+      body_list.emplace_back(snap.t, std::string("body/") + name + ".vtp");
+      write_pvd(out / "fields.pvd", field_list);
+      write_pvd(out / "body.pvd", body_list);
+    }
+    if (control.on_fields)
+      control.on_fields(snap);
+    ++r.field_index;
+  };
   std::string status = "finished", message;
   WapProgress pr;
   pr.total_steps = total;
@@ -249,6 +286,9 @@ int run_wap(const CaseConfig& c, const fs::path& out, const RunControl& control)
         ts << flow.time() << "," << h.h << "," << h.hdot << "," << h.hddot << "," << next.theta
            << "," << next.omega << "," << CT << "," << CL << "," << r.CM << "," << st.cfl << ","
            << iters << "\n";
+      if (field_interval > 0 &&
+          flow.time() >= static_cast<double>(r.field_index) * field_interval - 0.5 * dt)
+        output_fields(pose, h, next, CT);
       if (r.step % w.checkpoint_every == 0 && r.step < total) {
         ts.flush();
         r.ts_bytes = static_cast<long long>(fs::file_size(ts_path));

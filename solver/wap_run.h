@@ -6,6 +6,7 @@
 // A resumed run continues from the checkpoint; its files are byte-identical to those of a
 // run that was never interrupted.
 #include "case_config.h"
+#include "field_output.h"
 
 #include <filesystem>
 #include <functional>
@@ -21,6 +22,10 @@ struct RunControl {
   std::function<void(const WapProgress&)> progress;
   std::function<bool()> stop_requested; // polled each step (signals)
   bool resume = false;
+  // Called at every field output time (streaming renders); with no field files when the
+  // case's fields_every is 0, at this interval instead.
+  std::function<void(const FieldSnapshot&)> on_fields;
+  double stream_interval = 0.1;
 };
 
 // 0: finished; 3: diverged (last checkpoint kept); 4: stopped on request (checkpoint
