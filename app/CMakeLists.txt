@@ -5,6 +5,7 @@ add_executable(wap
   cmd_levbm.cpp
   cmd_render.cpp
   cmd_run.cpp
+  cmd_study.cpp
   cmd_sea_state.cpp
 )
 target_link_libraries(wap PRIVATE wap_render wap_solver CLI11::CLI11)

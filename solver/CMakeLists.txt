@@ -18,6 +18,7 @@ add_library(wap_solver STATIC
   metrics.cpp
   sea_state.cpp
   spectrum.cpp
+  study.cpp
   wap_case.cpp
   wap_run.cpp
   wave_forcing.cpp

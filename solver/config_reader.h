@@ -39,6 +39,8 @@ public:
   // A sub-reader for a nested table; its keys are checked by its own finish().
   TableReader section(const std::string& key);
 
+  // Declares a key read by other means (e.g. an array), so finish() accepts it.
+  void mark_known(const std::string& key) { known_.push_back(key); }
   // Throws if the table holds a key no reader asked for.
   void finish() const;
   // "file:line: prefix.key" for messages about a key.
