@@ -29,6 +29,7 @@ find_package(CLI11 REQUIRED)
 
 add_subdirectory(solver)
 add_subdirectory(render)
+add_subdirectory(report)
 add_subdirectory(app)
 
 if(WAP_TESTS)

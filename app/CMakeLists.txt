@@ -1,14 +1,20 @@
+# The embedded default study: cases/quick.toml compiled into the binary.
+file(READ ${PROJECT_SOURCE_DIR}/cases/quick.toml WAP_QUICK_TOML)
+configure_file(quick_study.h.in ${CMAKE_CURRENT_BINARY_DIR}/quick_study.h @ONLY)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/cases/quick.toml)
 add_executable(wap
   main.cpp
   cmd_bench.cpp
   cmd_demo.cpp
   cmd_levbm.cpp
   cmd_render.cpp
+  cmd_report.cpp
   cmd_run.cpp
   cmd_study.cpp
   cmd_sea_state.cpp
 )
-target_link_libraries(wap PRIVATE wap_render wap_solver CLI11::CLI11)
+target_include_directories(wap PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
+target_link_libraries(wap PRIVATE wap_report wap_render wap_solver CLI11::CLI11)
 # The GLX answers in render/offscreen.cpp must be visible to libGLEW.
 set_target_properties(wap PROPERTIES ENABLE_EXPORTS ON)
 set_target_properties(wap PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

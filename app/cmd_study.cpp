@@ -3,6 +3,7 @@
 #include "cli_util.h"
 #include "commands.h"
 #include "error.h"
+#include "lev_model.h"
 #include "study.h"
 
 #include <fcntl.h>
@@ -48,6 +49,30 @@ std::vector<StudyCase> prepare(const StudyOptions& o, const StudyConfig& s) {
     list << fs::absolute(f).string() << "\n";
   }
   write_file_atomic(fs::path(o.out) / "cases.txt", list.str());
+  // What the report needs from the solver side: spectra and the LEV-model curves.
+  fs::create_directories(fs::path(o.out) / "sea_states");
+  for (const auto& [name, wc] : s.sea_states) {
+    const WaveForcing w = make_wave_forcing(wc);
+    std::ostringstream csv;
+    csv.precision(10);
+    csv << "f,S_swell,S_wind,S_total\n";
+    for (int i = 1; i <= 1000; ++i) {
+      const double f = i / 1000.0;
+      const auto* sw = w.sea->find("swell");
+      const auto* wi = w.sea->find("wind");
+      csv << f << "," << (sw ? sw->density(f) : 0.0) << "," << (wi ? wi->density(f) : 0.0) << ","
+          << w.sea->density(f) << "\n";
+    }
+    write_file_atomic(fs::path(o.out) / "sea_states" / (name + "_spectrum.csv"), csv.str());
+  }
+  std::ostringstream lev;
+  lev.precision(10);
+  lev << "St_w,theta0_opt,CT_opt,CT_opt_ueff2\n";
+  for (int i = 0; i <= 100; ++i) {
+    const LevPrediction p = lev_model(0.5 * i / 100.0);
+    lev << p.St_w << "," << p.theta0_opt << "," << p.CT_opt << "," << p.CT_opt_ueff2 << "\n";
+  }
+  write_file_atomic(fs::path(o.out) / "lev_model.csv", lev.str());
   fs::copy_file(o.study, fs::path(o.out) / "study.toml", fs::copy_options::overwrite_existing);
   return cases;
 }

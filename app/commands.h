@@ -12,6 +12,7 @@ Action add_sea_state(CLI::App& app);
 Action add_levbm(CLI::App& app);
 Action add_demo(CLI::App& app);
 Action add_run(CLI::App& app);
+Action add_report(CLI::App& app);
 Action add_study(CLI::App& app);
 Action add_render(CLI::App& app);
 Action add_bench(CLI::App& app);

@@ -22,6 +22,7 @@ int main(int argc, char** argv) {
   add(wap::cli::add_run);
   add(wap::cli::add_render);
   add(wap::cli::add_study);
+  add(wap::cli::add_report);
   add(wap::cli::add_demo);
   add(wap::cli::add_bench);
   try {

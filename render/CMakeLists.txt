@@ -2,8 +2,9 @@
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 find_package(VTK 9.1 REQUIRED COMPONENTS CommonCore CommonDataModel RenderingCore
-  RenderingOpenGL2 RenderingFreeType RenderingAnnotation IOImage IOXML)
-add_library(wap_render STATIC field_reader.cpp movie.cpp offscreen.cpp vorticity_scene.cpp)
+  RenderingOpenGL2 RenderingFreeType RenderingAnnotation RenderingContext2D
+  RenderingContextOpenGL2 ChartsCore ViewsContext2D IOImage IOXML)
+add_library(wap_render STATIC chart.cpp field_reader.cpp movie.cpp offscreen.cpp vorticity_scene.cpp)
 target_include_directories(wap_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # OSMesa first: its GL entry points must win over libGL's (see offscreen.h).
 target_link_libraries(wap_render PUBLIC PkgConfig::OSMESA ${VTK_LIBRARIES})

@@ -72,3 +72,22 @@ TEST(Render, ColormapIsDivergingAndSymmetric) {
   EXPECT_NEAR(mid[0], mid[2], 3);
   EXPECT_EQ(colormap(50, 20), hi); // clamped
 }
+
+#include "chart.h"
+
+TEST(Render, ChartWithErrorBarsAndLegend) {
+  FigureSpec f;
+  f.title = "test chart";
+  f.xlabel = "f_theta / f_eff";
+  f.ylabel = "mean C_T";
+  Series s;
+  s.label = "SS2";
+  s.x = {2, 4, 6};
+  s.y = {0.1, 0.4, 0.2};
+  s.lo = {0.05, 0.35, 0.15};
+  s.hi = {0.15, 0.45, 0.25};
+  f.series.push_back(s);
+  const auto out = std::filesystem::temp_directory_path() / "wap_chart.png";
+  render_figure(f, out.string());
+  EXPECT_GT(std::filesystem::file_size(out), 5000u);
+}

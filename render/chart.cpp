@@ -1,0 +1,162 @@
+#include "chart.h"
+
+#include "offscreen.h"
+#include "vorticity_scene.h"
+
+#include <vtkAxis.h>
+#include <vtkBrush.h>
+#include <vtkChartLegend.h>
+#include <vtkChartXY.h>
+#include <vtkContextScene.h>
+#include <vtkContextView.h>
+#include <vtkDoubleArray.h>
+#include <vtkGenericOpenGLRenderWindow.h>
+#include <vtkImageData.h>
+#include <vtkNew.h>
+#include <vtkPen.h>
+#include <vtkPlot.h>
+#include <vtkPlotPoints.h>
+#include <vtkRenderer.h>
+#include <vtkTable.h>
+#include <vtkTextProperty.h>
+#include <vtkWindowToImageFilter.h>
+
+#include <algorithm>
+
+namespace wap::render {
+
+std::array<unsigned char, 3> palette(int k) {
+  static const unsigned char c[10][3] = {{31, 119, 180}, {214, 39, 40},  {44, 160, 44},
+                                         {255, 127, 14}, {148, 103, 189}, {140, 86, 75},
+                                         {227, 119, 194}, {127, 127, 127}, {188, 189, 34},
+                                         {23, 190, 207}};
+  const auto& p = c[((k % 10) + 10) % 10];
+  return {p[0], p[1], p[2]};
+}
+
+namespace {
+vtkSmartPointer<vtkTable> table_of(const std::vector<double>& x, const std::vector<double>& y) {
+  auto t = vtkSmartPointer<vtkTable>::New();
+  vtkNew<vtkDoubleArray> ax, ay;
+  ax->SetName("x");
+  ay->SetName("y");
+  for (std::size_t k = 0; k < x.size(); ++k) {
+    ax->InsertNextValue(x[k]);
+    ay->InsertNextValue(y[k]);
+  }
+  t->AddColumn(ax);
+  t->AddColumn(ay);
+  return t;
+}
+
+void style_axis(vtkAxis* a, const std::string& title, std::array<double, 2> range, int font) {
+  a->SetTitle(title);
+  a->GetTitleProperties()->SetFontSize(font + 2);
+  a->GetTitleProperties()->BoldOff();
+  a->GetTitleProperties()->SetColor(0, 0, 0);
+  a->GetLabelProperties()->SetFontSize(font);
+  a->GetLabelProperties()->SetColor(0, 0, 0);
+  a->GetGridPen()->SetColor(225, 225, 225);
+  if (range[1] > range[0]) {
+    a->SetBehavior(vtkAxis::FIXED);
+    a->SetRange(range[0], range[1]);
+  }
+}
+} // namespace
+
+void render_figure(const FigureSpec& f, const std::string& png_path) {
+  OffscreenContext ctx(f.width, f.height);
+  vtkNew<vtkContextView> view;
+  view->SetRenderWindow(ctx.window());
+  view->GetRenderer()->SetBackground(1, 1, 1);
+  vtkNew<vtkChartXY> chart;
+  view->GetScene()->AddItem(chart);
+  const int font = std::max(12, f.height / 42);
+  chart->SetTitle(f.title);
+  chart->GetTitleProperties()->SetFontSize(font + 4);
+  chart->GetTitleProperties()->SetColor(0, 0, 0);
+  // Automatic ranges get a margin, so markers and error bars at the ends stay visible.
+  auto padded = [&](bool is_x, std::array<double, 2> given) {
+    if (given[1] > given[0])
+      return given;
+    double lo = 1e300, hi = -1e300;
+    for (const Series& s : f.series)
+      for (std::size_t k = 0; k < s.x.size(); ++k) {
+        const double v = is_x ? s.x[k] : s.y[k];
+        lo = std::min(lo, v);
+        hi = std::max(hi, v);
+        if (!is_x && s.lo.size() == s.x.size()) {
+          lo = std::min(lo, s.lo[k]);
+          hi = std::max(hi, s.hi[k]);
+        }
+      }
+    if (!(hi >= lo))
+      return std::array<double, 2>{0.0, 1.0};
+    const double pad = hi > lo ? 0.08 * (hi - lo) : std::max(0.1 * std::abs(hi), 0.1);
+    return std::array<double, 2>{lo - pad, hi + pad};
+  };
+  style_axis(chart->GetAxis(vtkAxis::BOTTOM), f.xlabel, padded(true, f.xrange), font);
+  style_axis(chart->GetAxis(vtkAxis::LEFT), f.ylabel, padded(false, f.yrange), font);
+  chart->SetBorders(90, 70, 30, 50);
+  chart->SetShowLegend(f.legend);
+  chart->GetLegend()->GetLabelProperties()->SetFontSize(font);
+  if (f.legend_left)
+    chart->GetLegend()->SetHorizontalAlignment(vtkChartLegend::LEFT);
+  std::vector<vtkSmartPointer<vtkTable>> keep;
+  for (const Series& s : f.series) {
+    if (s.x.empty())
+      continue;
+    const auto [r, g, b] = s.color;
+    // Error bars first, so markers are drawn over them; none of them in the legend.
+    if (s.lo.size() == s.x.size() && s.hi.size() == s.x.size())
+      for (std::size_t k = 0; k < s.x.size(); ++k) {
+        auto t = table_of({s.x[k], s.x[k]}, {s.lo[k], s.hi[k]});
+        keep.push_back(t);
+        vtkPlot* bar = chart->AddPlot(vtkChart::LINE);
+        bar->SetInputData(t, 0, 1);
+        bar->SetColor(r, g, b, 255);
+        bar->SetWidth(s.width + 1.0);
+        bar->SetLegendVisibility(false);
+        bar->SetSelectable(false);
+      }
+    auto t = table_of(s.x, s.y);
+    keep.push_back(t);
+    if (s.style != Series::Style::points) {
+      vtkPlot* line = chart->AddPlot(vtkChart::LINE);
+      line->SetInputData(t, 0, 1);
+      line->SetColor(r, g, b, 255);
+      line->SetWidth(s.width);
+      line->SetLabel(s.label);
+      line->SetLegendVisibility(!s.label.empty() && s.style == Series::Style::line);
+    }
+    if (s.style != Series::Style::line) {
+      auto* pts = vtkPlotPoints::SafeDownCast(chart->AddPlot(vtkChart::POINTS));
+      pts->SetInputData(t, 0, 1);
+      pts->SetColor(r, g, b, 255);
+      pts->SetMarkerStyle(s.marker);
+      pts->SetMarkerSize(std::max(7.0f, static_cast<float>(f.height) / 70.0f));
+      pts->SetLabel(s.label);
+      pts->SetLegendVisibility(!s.label.empty());
+    }
+  }
+  ctx.window()->Render();
+  vtkNew<vtkWindowToImageFilter> grab;
+  grab->SetInput(ctx.window());
+  grab->SetInputBufferTypeToRGB();
+  grab->ReadFrontBufferOff();
+  grab->Update();
+  vtkImageData* img = grab->GetOutput();
+  int dims[3];
+  img->GetDimensions(dims);
+  Image out;
+  out.width = dims[0];
+  out.height = dims[1];
+  out.rgb.resize(static_cast<std::size_t>(dims[0]) * dims[1] * 3);
+  auto* src = static_cast<unsigned char*>(img->GetScalarPointer());
+  for (int y = 0; y < dims[1]; ++y)
+    std::copy_n(src + static_cast<std::size_t>(dims[1] - 1 - y) * dims[0] * 3, dims[0] * 3,
+                out.rgb.data() + static_cast<std::size_t>(y) * dims[0] * 3);
+  write_png(out, png_path);
+}
+
+} // namespace wap::render

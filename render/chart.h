@@ -1,0 +1,35 @@
+#pragma once
+// Journal-style 2D charts (lines, markers, error bars, legend, axis labels) rendered
+// off-screen with VTK's charts into PNG. Used by the report; knows nothing of runs.
+#include <array>
+#include <string>
+#include <vector>
+
+namespace wap::render {
+
+struct Series {
+  std::string label; // legend entry ("" = not in the legend)
+  std::vector<double> x, y;
+  std::vector<double> lo, hi; // optional error bars (same length as x): from lo to hi
+  enum class Style { line, points, line_points } style = Style::line_points;
+  std::array<unsigned char, 3> color{31, 119, 180};
+  double width = 2.0;
+  int marker = 3; // vtkPlotPoints marker: 1 cross, 2 plus, 3 square, 4 circle, 5 diamond
+};
+
+struct FigureSpec {
+  std::string title, xlabel, ylabel;
+  std::vector<Series> series;
+  int width = 960, height = 600;
+  std::array<double, 2> xrange{0, 0}, yrange{0, 0}; // {0, 0}: automatic
+  bool legend = true;
+  bool legend_left = false; // top-left instead of top-right
+};
+
+// Throws std::runtime_error if the PNG cannot be written.
+void render_figure(const FigureSpec& spec, const std::string& png_path);
+
+// A qualitative palette (Tableau 10): colour k.
+std::array<unsigned char, 3> palette(int k);
+
+} // namespace wap::render

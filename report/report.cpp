@@ -1,0 +1,498 @@
+#include "report.h"
+
+#include "chart.h"
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+
+namespace wap::report {
+
+namespace fs = std::filesystem;
+using render::FigureSpec;
+using render::Series;
+
+namespace {
+
+using Table = std::vector<std::map<std::string, std::string>>;
+
+Table read_csv(const fs::path& p) {
+  Table t;
+  std::ifstream in(p);
+  std::string line;
+  if (!std::getline(in, line))
+    return t;
+  std::vector<std::string> head;
+  {
+    std::stringstream s(line);
+    for (std::string c; std::getline(s, c, ',');)
+      head.push_back(c);
+  }
+  while (std::getline(in, line)) {
+    std::map<std::string, std::string> row;
+    std::stringstream s(line);
+    std::string c;
+    for (std::size_t k = 0; k < head.size() && std::getline(s, c, ','); ++k)
+      row[head[k]] = c;
+    t.push_back(row);
+  }
+  return t;
+}
+
+double num(const std::map<std::string, std::string>& r, const std::string& k) {
+  const auto it = r.find(k);
+  if (it == r.end() || it->second.empty())
+    return NAN;
+  try {
+    return std::stod(it->second);
+  } catch (...) {
+    return NAN;
+  }
+}
+
+std::string esc(const std::string& s) {
+  std::string o;
+  for (char c : s)
+    o += c == '<' ? "&lt;" : c == '>' ? "&gt;" : c == '&' ? "&amp;" : std::string(1, c);
+  return o;
+}
+
+void write_text(const fs::path& p, const std::string& s) {
+  std::ofstream out(p);
+  out << s;
+  if (!out)
+    throw std::runtime_error("cannot write " + p.string());
+}
+
+struct Row {
+  std::string id, ss, forcing, status;
+  double St_w, f_ratio, K, CT, theta0, lambda_E;
+  int r;
+};
+
+std::string figure_html(const std::string& label, const std::string& png, const std::string& csv,
+                        const std::string& caption) {
+  std::ostringstream h;
+  h << "<figure id=\"" << label << "\"><img src=\"" << png << "\" alt=\"" << label << "\">"
+    << "<figcaption><b>" << label << ".</b> " << caption;
+  if (!csv.empty())
+    h << " Data: <a href=\"" << csv << "\">" << csv << "</a>.";
+  h << "</figcaption></figure>\n";
+  return h.str();
+}
+
+std::string fmt(double x, int prec = 3) {
+  if (!std::isfinite(x))
+    return "–";
+  std::ostringstream s;
+  s.precision(prec);
+  s << x;
+  return s.str();
+}
+
+} // namespace
+
+fs::path write_report(const fs::path& dir, const ReportOptions& o) {
+  const Table summary = read_csv(dir / "summary.csv");
+  if (summary.empty())
+    throw std::runtime_error(dir.string() + " has no summary.csv: run `wap study run` first");
+  const fs::path out = dir / "report";
+  fs::create_directories(out);
+  std::vector<Row> rows;
+  for (const auto& r : summary)
+    rows.push_back({r.at("case"), r.at("sea_state"), r.at("forcing"), r.at("status"), num(r, "St_w"),
+                    num(r, "f_ratio"), num(r, "K"), num(r, "CT_mean"), num(r, "theta0"),
+                    num(r, "lambda_E"), static_cast<int>(num(r, "realization"))});
+  std::vector<std::string> sea_states;
+  for (const Row& r : rows)
+    if (std::find(sea_states.begin(), sea_states.end(), r.ss) == sea_states.end())
+      sea_states.push_back(r.ss);
+  std::ostringstream body;
+  std::vector<std::string> warnings;
+  for (const Row& r : rows)
+    if (r.status != "finished")
+      warnings.push_back(r.id + ": " + r.status);
+
+  // 1. Spectra.
+  for (std::size_t k = 0; k < sea_states.size(); ++k) {
+    const std::string& ss = sea_states[k];
+    const fs::path csv = dir / "sea_states" / (ss + "_spectrum.csv");
+    const Table t = read_csv(csv);
+    if (t.empty())
+      continue;
+    FigureSpec f;
+    f.title = ss + ": double JONSWAP spectrum";
+    f.xlabel = "f C/U";
+    f.ylabel = "S(f)";
+    f.xrange = {0.0, 0.5};
+    const char* cols[] = {"S_swell", "S_wind", "S_total"};
+    for (int c = 0; c < 3; ++c) {
+      Series s;
+      s.label = c == 0 ? "swell" : c == 1 ? "wind-sea" : "total";
+      s.style = Series::Style::line;
+      s.color = render::palette(c);
+      s.width = c == 2 ? 3.0 : 2.0;
+      for (const auto& row : t)
+        if (num(row, "f") <= 0.5) {
+          s.x.push_back(num(row, "f"));
+          s.y.push_back(num(row, cols[c]));
+        }
+      f.series.push_back(s);
+    }
+    const std::string png = "spectrum_" + ss + ".png";
+    render::render_figure(f, (out / png).string());
+    fs::copy_file(csv, out / (ss + "_spectrum.csv"), fs::copy_options::overwrite_existing);
+    body << figure_html("ss_characterization (" + ss + ")", png, ss + "_spectrum.csv",
+                        "Swell, wind-sea and total spectra of " + ss +
+                            " (each JONSWAP normalised so that 4 sqrt(m0) = Hs).");
+  }
+
+  // 2. Heave and pitch of the realizations of one case.
+  {
+    std::string ss = o.signals_case.empty() ? sea_states.front() : o.signals_case;
+    // The f_ratio closest to 6 (the paper's choice for SS1a) among the runs of that sea state.
+    double best = NAN;
+    for (const Row& r : rows)
+      if (r.ss == ss && r.forcing == "bimodal" && (std::isnan(best) || std::abs(r.f_ratio - 6) < std::abs(best - 6)))
+        best = r.f_ratio;
+    FigureSpec fh, ft;
+    fh.title = ss + ", f_theta/f_eff = " + fmt(best) + ": heave";
+    fh.xlabel = "t U/C";
+    fh.ylabel = "h/C";
+    ft.title = ss + ", f_theta/f_eff = " + fmt(best) + ": pitch";
+    ft.xlabel = "t U/C";
+    ft.ylabel = "theta (rad)";
+    std::ostringstream csv;
+    csv << "realization,t,h,theta\n";
+    int n = 0;
+    for (const Row& r : rows) {
+      if (r.ss != ss || r.forcing != "bimodal" || r.f_ratio != best)
+        continue;
+      const Table ts = read_csv(dir / "runs" / r.id / "timeseries.csv");
+      Series sh, st;
+      sh.label = st.label = "R" + std::to_string(r.r);
+      sh.style = st.style = Series::Style::line;
+      sh.color = st.color = render::palette(n++);
+      const std::size_t stride = std::max<std::size_t>(1, ts.size() / 3000);
+      for (std::size_t k = 0; k < ts.size(); k += stride) {
+        sh.x.push_back(num(ts[k], "t"));
+        sh.y.push_back(num(ts[k], "h"));
+        st.x.push_back(num(ts[k], "t"));
+        st.y.push_back(num(ts[k], "theta"));
+        csv << r.r << "," << ts[k].at("t") << "," << ts[k].at("h") << "," << ts[k].at("theta") << "\n";
+      }
+      fh.series.push_back(sh);
+      ft.series.push_back(st);
+    }
+    if (n > 0) {
+      fh.height = ft.height = 420;
+      render::render_figure(fh, (out / "signals_h.png").string());
+      render::render_figure(ft, (out / "signals_theta.png").string());
+      write_text(out / "signals.csv", csv.str());
+      body << figure_html("signals_ss1a (" + ss + ")", "signals_h.png", "",
+                          "Prescribed heave h(t) of the realizations run (" + std::to_string(n) +
+                              "; the paper shows R1-R3), smooth ramp from rest at the start.")
+           << figure_html("signals_ss1a (" + ss + ", pitch)", "signals_theta.png", "signals.csv",
+                          "Flow-induced pitch theta(t) of the same runs.");
+    }
+  }
+
+  // 3. Vorticity snapshots and the movie of the rendered run.
+  for (const auto& e : fs::directory_iterator(dir / "runs")) {
+    if (!e.is_directory() || !fs::exists(e.path() / "snapshots.png"))
+      continue;
+    const std::string id = e.path().filename().string();
+    fs::copy_file(e.path() / "snapshots.png", out / ("snapshots_" + id + ".png"),
+                  fs::copy_options::overwrite_existing);
+    body << figure_html("vorticity_ss1a_rep (" + id + ")", "snapshots_" + id + ".png", "",
+                        "Vorticity omega_z C/U in [-20, 20] at six instants t1-t6 evenly spread over "
+                        "the run " + id + " (blue clockwise, red counter-clockwise).");
+    for (const char* m : {"movie.mp4", "movie.webm"})
+      if (fs::exists(e.path() / m)) {
+        const std::string name = "movie_" + id + fs::path(m).extension().string();
+        fs::copy_file(e.path() / m, out / name, fs::copy_options::overwrite_existing);
+        body << "<figure><video controls preload=\"metadata\" width=\"960\" src=\"" << name
+             << "\"></video><figcaption><b>movie (" << id
+             << ").</b> Wake evolution and foil motion, omega_z in [-20, 20].</figcaption></figure>\n";
+      }
+  }
+
+  // 4. Mean C_T against f_theta/f_eff per sea state: bars over realizations, mean markers.
+  std::map<std::string, std::map<double, std::vector<const Row*>>> by;
+  for (const Row& r : rows)
+    if (r.forcing == "bimodal" && r.status == "finished" && std::isfinite(r.CT))
+      by[r.ss][r.f_ratio].push_back(&r);
+  {
+    std::ostringstream csv;
+    csv << "sea_state,f_ratio,CT_mean,CT_min,CT_max,theta0_mean,theta0_min,theta0_max,St_w,n\n";
+    FigureSpec f;
+    f.title = "Mean thrust against spring tuning";
+    f.xlabel = "f_theta / f_eff";
+    f.ylabel = "mean C_T";
+    int k = 0;
+    for (const auto& ss : sea_states) {
+      Series s;
+      s.label = ss;
+      s.color = render::palette(k++);
+      for (const auto& [fr, list] : by[ss]) {
+        double m = 0, lo = 1e300, hi = -1e300, tm = 0, tlo = 1e300, thi = -1e300;
+        for (const Row* r : list) {
+          m += r->CT / list.size();
+          lo = std::min(lo, r->CT);
+          hi = std::max(hi, r->CT);
+          tm += r->theta0 / list.size();
+          tlo = std::min(tlo, r->theta0);
+          thi = std::max(thi, r->theta0);
+        }
+        s.x.push_back(fr);
+        s.y.push_back(m);
+        s.lo.push_back(lo);
+        s.hi.push_back(hi);
+        csv << ss << "," << fr << "," << m << "," << lo << "," << hi << "," << tm << "," << tlo << ","
+            << thi << "," << list.front()->St_w << "," << list.size() << "\n";
+      }
+      f.series.push_back(s);
+    }
+    render::render_figure(f, (out / "ct_vs_ftheta.png").string());
+    write_text(out / "ct_vs_ftheta.csv", csv.str());
+    body << figure_html("ss1_spectrum_Ct / ss2_spectrum_Ct / ss3_spectrum_Ct (b)", "ct_vs_ftheta.png",
+                        "ct_vs_ftheta.csv",
+                        "Cycle-averaged C_T against f_theta/f_eff for each sea state: markers at the "
+                        "mean over the realizations run, bars spanning their min and max.");
+  }
+
+  // LEV-model curves (written by the study from solver/lev_model).
+  const Table lev = read_csv(dir / "lev_model.csv");
+  auto lev_series = [&](const char* col, const char* label, int color) {
+    Series s;
+    s.label = label;
+    s.style = Series::Style::line;
+    s.color = render::palette(color);
+    for (const auto& r : lev) {
+      s.x.push_back(num(r, "St_w"));
+      s.y.push_back(num(r, col));
+    }
+    return s;
+  };
+
+  // 5 and 6. Peak C_T against St_w (bimodal, unimodal, LEV model, paper).
+  {
+    std::ostringstream csv;
+    csv << "forcing,sea_state,St_w,CT_peak_mean,CT_peak_min,CT_peak_max,f_ratio_at_peak\n";
+    auto peaks = [&](const std::string& forcing, Series& s) {
+      std::map<std::string, std::map<double, std::vector<const Row*>>> m;
+      for (const Row& r : rows)
+        if (r.forcing == forcing && r.status == "finished" && std::isfinite(r.CT))
+          m[r.ss][r.f_ratio].push_back(&r);
+      for (const auto& [ss, per] : m) {
+        double best = -1e300, blo = 0, bhi = 0, bst = 0, bf = 0;
+        for (const auto& [fr, list] : per) {
+          double mean = 0, lo = 1e300, hi = -1e300;
+          for (const Row* r : list) {
+            mean += r->CT / list.size();
+            lo = std::min(lo, r->CT);
+            hi = std::max(hi, r->CT);
+          }
+          if (mean > best) {
+            best = mean;
+            blo = lo;
+            bhi = hi;
+            bst = list.front()->St_w;
+            bf = fr;
+          }
+        }
+        s.x.push_back(bst);
+        s.y.push_back(best);
+        s.lo.push_back(blo);
+        s.hi.push_back(bhi);
+        csv << forcing << "," << ss << "," << bst << "," << best << "," << blo << "," << bhi << ","
+            << bf << "\n";
+      }
+    };
+    Series bi, uni;
+    bi.label = "bimodal (this study)";
+    bi.color = render::palette(0);
+    bi.style = uni.style = Series::Style::points;
+    uni.label = "unimodal (this study)";
+    uni.color = render::palette(1);
+    uni.marker = 4;
+    peaks("bimodal", bi);
+    peaks("unimodal", uni);
+    FigureSpec f5;
+    f5.title = "Peak thrust: bimodal against unimodal forcing";
+    f5.xlabel = "St_w";
+    f5.ylabel = "max over f_theta/f_eff of mean C_T";
+    f5.series = {bi};
+    if (!uni.x.empty())
+      f5.series.push_back(uni);
+    render::render_figure(f5, (out / "unimodal_vs_bimodal.png").string());
+    body << figure_html("unimodal_vs_bimodal_f", "unimodal_vs_bimodal.png", "peaks.csv",
+                        uni.x.empty()
+                            ? "Peak C_T against St_w for bimodal forcing. This study ran no unimodal "
+                              "cases (add \"unimodal\" to study.forcings for the comparison)."
+                            : "Peak C_T against St_w, bimodal against unimodal (Bretschneider, same "
+                              "energy, peak at f_eff) forcing; bars span the realizations.");
+    FigureSpec f6;
+    f6.title = "Peak thrust against St_w";
+    f6.xlabel = "St_w";
+    f6.ylabel = "peak mean C_T";
+    f6.xrange = {0.0, 0.5};
+    f6.legend_left = true;
+    f6.series = {lev_series("CT_opt", "LEV model (appendix form)", 2),
+                 lev_series("CT_opt_ueff2", "LEV model x (1 + hdot^2/U^2)", 3), bi};
+    Series paper;
+    paper.label = "paper (from its text)";
+    paper.style = Series::Style::points;
+    paper.color = render::palette(7);
+    paper.marker = 5;
+    paper.x = {0.103, 0.16, 0.228, 0.437};
+    paper.y = {0.04, 0.17, 0.44, 1.86};
+    f6.series.push_back(paper);
+    render::render_figure(f6, (out / "stw_ct.png").string());
+    write_text(out / "peaks.csv", csv.str());
+    body << figure_html("stw_ct", "stw_ct.png", "peaks.csv",
+                        "Peak C_T against St_w: this study (blue, bars over realizations), the LEV "
+                        "model in its appendix form and weighted by the relative-velocity factor, and "
+                        "the paper's peak values quoted in its text (0.04, 0.17, 0.44, 1.86).");
+  }
+
+  // 7. theta0 against St_w, a bar per f_theta/f_eff, and the LEV optimum.
+  {
+    FigureSpec f;
+    f.title = "Pitch amplitude against St_w";
+    f.xlabel = "St_w  (columns: sea states; colours: f_theta/f_eff)";
+    f.ylabel = "theta0 (rad)";
+    f.xrange = {0.0, 0.5};
+    f.legend_left = true;
+    std::set<double> ratios;
+    for (const auto& [ss, per] : by)
+      for (const auto& [fr, list] : per)
+        ratios.insert(fr);
+    int k = 0;
+    for (double fr : ratios) {
+      Series s;
+      s.label = "f_theta/f_eff = " + fmt(fr);
+      s.style = Series::Style::points;
+      s.color = render::palette(k++);
+      for (const auto& [ss, per] : by) {
+        const auto it = per.find(fr);
+        if (it == per.end())
+          continue;
+        double m = 0, lo = 1e300, hi = -1e300;
+        for (const Row* r : it->second) {
+          m += r->theta0 / it->second.size();
+          lo = std::min(lo, r->theta0);
+          hi = std::max(hi, r->theta0);
+        }
+        s.x.push_back(it->second.front()->St_w + 0.004 * (k - 1));
+        s.y.push_back(m);
+        s.lo.push_back(lo);
+        s.hi.push_back(hi);
+      }
+      f.series.push_back(s);
+    }
+    f.series.push_back(lev_series("theta0_opt", "LEV model theta0_opt", 9));
+    render::render_figure(f, (out / "stw_pitch_angle.png").string());
+    body << figure_html("stw_pitch_angle", "stw_pitch_angle.png", "ct_vs_ftheta.csv",
+                        "Cycle-averaged pitch amplitude theta0 against St_w: per sea state (column) a "
+                        "marker per f_theta/f_eff (offset slightly for legibility) with bars over the "
+                        "realizations; the curve is the LEV model's theta0_opt = atan(pi St_w)/2.");
+  }
+
+  // 8. Design table.
+  {
+    const DesignScales& d = o.design;
+    std::ostringstream t, csv;
+    csv << "sea_state,St_w,f_ratio_opt,CT_peak,K_nondim,K_star_N_m_per_rad\n";
+    t << "<h2 id=\"design\">Design table</h2><p>The optimal f_theta/f_eff per sea state (the "
+         "tuning of highest mean C_T among those run) and the dimensional torsional stiffness "
+         "K* = K rho U^2 C^2 b / 2 for chord C = "
+      << d.chord_m << " m, speed U = " << d.speed_m_s << " m/s, span b = " << d.span_m
+      << " m and water density rho = " << d.density_kg_m3
+      << " kg/m^3 (options of <code>wap report</code>).</p><table><tr><th>sea state</th><th>St_w</th>"
+         "<th>f_theta/f_eff (opt)</th><th>peak mean C_T</th><th>K</th><th>K* (N m/rad)</th></tr>\n";
+    for (const auto& ss : sea_states) {
+      double best = -1e300, bf = NAN, bk = NAN, st = NAN;
+      for (const auto& [fr, list] : by[ss]) {
+        double m = 0;
+        for (const Row* r : list)
+          m += r->CT / list.size();
+        if (m > best) {
+          best = m;
+          bf = fr;
+          bk = list.front()->K;
+          st = list.front()->St_w;
+        }
+      }
+      if (std::isnan(bf))
+        continue;
+      const double kstar = bk * d.density_kg_m3 * d.speed_m_s * d.speed_m_s * d.chord_m * d.chord_m * d.span_m / 2;
+      t << "<tr><td>" << esc(ss) << "</td><td>" << fmt(st) << "</td><td>" << fmt(bf) << "</td><td>"
+        << fmt(best) << "</td><td>" << fmt(bk, 4) << "</td><td>" << fmt(kstar, 4) << "</td></tr>\n";
+      csv << ss << "," << st << "," << bf << "," << best << "," << bk << "," << kstar << "\n";
+    }
+    t << "</table><p>Data: <a href=\"design.csv\">design.csv</a>.</p>\n";
+    write_text(out / "design.csv", csv.str());
+    body << t.str();
+  }
+
+  // 9. Run facts and warnings.
+  std::ostringstream facts;
+  facts << "<h2 id=\"facts\">Run facts</h2><table><tr><th>case</th><th>status</th><th>preset</th>"
+           "<th>grid</th><th>dx</th><th>dt</th><th>steps</th><th>coupling (mean it.)</th>"
+           "<th>cycles</th><th>mean C_T</th><th>theta0</th><th>wall (s)</th></tr>\n";
+  for (const Row& r : rows) {
+    nlohmann::json m;
+    std::ifstream in(dir / "runs" / r.id / "metrics.json");
+    if (in)
+      try {
+        m = nlohmann::json::parse(in);
+      } catch (...) {
+      }
+    auto g = [&](const char* k) { return m.contains(k) ? m[k].dump() : std::string("–"); };
+    const std::string grid = m.contains("nx") ? g("nx") + " x " + g("ny") : "–";
+    const std::string it = m.contains("coupling") ? m["coupling"]["scheme"].get<std::string>() + " (" +
+                                                        fmt(m["coupling"]["mean_iterations"].get<double>()) + ")"
+                                                  : "–";
+    const std::string wall = m.contains("performance") ? fmt(m["performance"]["wall_s"].get<double>(), 4) : "–";
+    facts << "<tr><td>" << esc(r.id) << "</td><td>" << esc(r.status) << "</td><td>"
+          << (m.contains("preset") ? m["preset"].get<std::string>() : "–") << "</td><td>" << grid
+          << "</td><td>" << g("dx") << "</td><td>" << (m.contains("dt") ? fmt(m["dt"].get<double>(), 3) : "–")
+          << "</td><td>" << g("steps") << "</td><td>" << it << "</td><td>" << g("n_cycles")
+          << "</td><td>" << fmt(r.CT) << "</td><td>" << fmt(r.theta0) << "</td><td>" << wall << "</td></tr>\n";
+    if (m.contains("warnings"))
+      for (const auto& w : m["warnings"])
+        warnings.push_back(r.id + ": " + w.get<std::string>());
+  }
+  facts << "</table>\n<p>wap " << esc(o.version) << ". Each case's resolved recipe is runs/&lt;case&gt;/case.toml.</p>\n";
+  if (!warnings.empty()) {
+    facts << "<h3>Warnings</h3><ul>\n";
+    for (const auto& w : warnings)
+      facts << "<li>" << esc(w) << "</li>\n";
+    facts << "</ul>\n";
+  }
+
+  std::ostringstream html;
+  html << "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>wap report: "
+       << esc(dir.filename().string()) << "</title>\n<style>"
+       << "body{font-family:Georgia,serif;max-width:1000px;margin:2em auto;color:#222;line-height:1.45}"
+       << "figure{margin:1.5em 0}img,video{max-width:100%;border:1px solid #ddd}"
+       << "figcaption{font-size:0.92em;color:#444}table{border-collapse:collapse;font-size:0.85em}"
+       << "td,th{border:1px solid #ccc;padding:3px 6px;text-align:right}th{background:#f3f3f3}"
+       << "</style></head><body>\n<h1>Wave-assisted propulsion in bimodal seas: "
+       << esc(dir.filename().string()) << "</h1>\n<p>" << rows.size() << " cases ("
+       << sea_states.size()
+       << " sea states). All quantities non-dimensional (C, U, C/U) unless stated. Figures are "
+          "named by their label in the paper's source.</p>\n"
+       << body.str() << facts.str() << "</body></html>\n";
+  write_text(out / "index.html", html.str());
+  return out / "index.html";
+}
+
+} // namespace wap::report
