@@ -4,6 +4,7 @@
 #include <CLI/CLI.hpp>
 
 #include <cmath>
+#include <filesystem>
 #include <sstream>
 #include <string>
 
@@ -31,6 +32,17 @@ inline CLI::Validator in_range(double lo, double hi, bool lo_open = false) {
         return ok ? std::string() : "value " + s + " is out of range " + desc;
       },
       "in " + desc);
+}
+
+// The path of the running wap binary, for starting sub-processes (study cases, demo steps).
+// If the file was replaced while running (a rebuild), /proc says "... (deleted)": the new
+// file at the same path is the one to start.
+inline std::string self_exe() {
+  std::string p = std::filesystem::read_symlink("/proc/self/exe").string();
+  const std::string tag = " (deleted)";
+  if (p.size() > tag.size() && p.compare(p.size() - tag.size(), tag.size(), tag) == 0)
+    p.resize(p.size() - tag.size());
+  return p;
 }
 
 inline std::string num(double x, int precision = 6) {

@@ -24,7 +24,7 @@ struct DemoOptions {
 };
 
 int run_self(const std::vector<std::string>& args) {
-  std::string cmd = "'" + fs::read_symlink("/proc/self/exe").string() + "'";
+  std::string cmd = "'" + self_exe() + "'";
   for (const auto& a : args)
     cmd += " '" + a + "'";
   return std::system(cmd.c_str());

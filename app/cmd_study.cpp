@@ -33,7 +33,6 @@ struct StudyOptions {
   int cpus = 1;
 };
 
-std::string self_exe() { return fs::read_symlink("/proc/self/exe").string(); }
 
 // Writes every case file of the study; returns the cases.
 std::vector<StudyCase> prepare(const StudyOptions& o, const StudyConfig& s) {

@@ -26,3 +26,8 @@ gtest_discover_tests(wap_tests DISCOVERY_TIMEOUT 60)
 # The command line, end to end: exit codes and JSON of the installed binary.
 add_test(NAME cli COMMAND ${CMAKE_COMMAND} -E env WAP=$<TARGET_FILE:wap>
   bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh ${PROJECT_SOURCE_DIR})
+
+# A tiny study through the CLI: study run/resume, render + movie, report files and links.
+add_test(NAME report COMMAND ${CMAKE_COMMAND} -E env WAP=$<TARGET_FILE:wap> OMP_NUM_THREADS=1
+  bash ${CMAKE_CURRENT_SOURCE_DIR}/report_test.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli report PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=1")

@@ -1,0 +1,72 @@
+#!/usr/bin/env bash
+# End to end: a tiny study through `wap study run`, `wap render` and `wap report`, then the
+# report's files; with --browser, the page in headless Chromium (images decoded, links
+# resolve, videos have a duration) and a screenshot kept in $WAP_ARTEFACTS (or the study dir).
+set -u
+src=$1
+browser=${2:-}
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+fail=0
+check() { if [ "$2" -eq 0 ]; then echo "ok   $1"; else echo "FAIL $1"; fail=1; fi; }
+
+cat > "$tmp/tiny.toml" <<'TOML'
+name = "tiny"
+[study]
+f_ratios = [3.0, 6.0]
+realizations = [1, 2]
+forcings = ["bimodal", "unimodal"]
+dx = 0.06
+t_end = 2.5
+transient_periods = 0.0
+ramp_time = 0.5
+fields_every = 0.1
+render_case = "SS2_bimodal_f6_R1"
+[[sea_state]]
+name = "SS2"
+hs_wind = 1.5
+TOML
+"$WAP" study run "$tmp/tiny.toml" --out "$tmp/s" --jobs 2 > "$tmp/log" 2>&1
+check "study run exit 0" $?
+[ "$(wc -l < "$tmp/s/summary.csv")" -eq 9 ]; check "summary.csv has 8 cases" $?
+[ "$(grep -c ',finished,' "$tmp/s/summary.csv")" -eq 8 ]; check "every case finished" $?
+# --resume keeps finished cases: nothing reruns, so the runs' metrics stay untouched.
+before=$(stat -c %Y "$tmp/s/runs/SS2_bimodal_f3_R1/metrics.json")
+sleep 1
+"$WAP" study run "$tmp/tiny.toml" --out "$tmp/s" --jobs 2 --resume > /dev/null 2>&1
+[ "$(stat -c %Y "$tmp/s/runs/SS2_bimodal_f3_R1/metrics.json")" = "$before" ]; check "resume skips finished cases" $?
+"$WAP" render "$tmp/s/runs/SS2_bimodal_f6_R1" --snapshots 6 --width 640 --height 360 > "$tmp/render.log" 2>&1
+check "render exit 0" $?
+probe=$(ffprobe -v error -count_frames -select_streams v:0 -show_entries stream=codec_name,nb_read_frames -of csv=p=0 "$tmp/s/runs/SS2_bimodal_f6_R1/movie.mp4")
+frames=$(ls "$tmp/s/runs/SS2_bimodal_f6_R1/frames" | wc -l)
+[ "$probe" = "h264,$frames" ]; check "movie is H.264 with one frame per field output ($probe, $frames frames)" $?
+"$WAP" report "$tmp/s" > "$tmp/report.log" 2>&1
+check "report exit 0" $?
+index="$tmp/s/report/index.html"
+for fig in ss_characterization signals_ss1a vorticity_ss1a_rep ss2_spectrum_Ct unimodal_vs_bimodal_f stw_ct stw_pitch_angle 'id="design"' 'id="facts"'; do
+  grep -q "$fig" "$index"; check "report has $fig" $?
+done
+missing=0
+for f in $(grep -o 'src="[^"]*"\|href="[^"]*"' "$index" | sed 's/^[a-z]*="//; s/"$//'); do
+  [ -f "$tmp/s/report/$f" ] || { echo "  missing $f"; missing=1; }
+done
+[ $missing -eq 0 ]; check "every src/href of index.html resolves to a file" $?
+grep -q 'http' "$index"; [ $? -ne 0 ]; check "no network references" $?
+
+if [ "$browser" = "--browser" ]; then
+  chrome=$(command -v chromium || command -v chromium-browser)
+  if [ -z "$chrome" ]; then
+    echo "FAIL browser test: chromium not installed"; fail=1
+  else
+    flags="--headless --no-sandbox --disable-gpu --disable-quic --no-first-run --disable-background-networking --disable-component-update --disable-sync --user-data-dir=$tmp/chrome --allow-file-access-from-files"
+    dom=$($chrome $flags --virtual-time-budget=15000 --run-all-compositor-stages-before-draw --dump-dom "file://$index" 2>/dev/null)
+    echo "$dom" | grep -o 'data-wap-check="[^"]*"' | head -1
+    echo "$dom" | grep -q 'data-wap-check="ok' ; check "browser: every image decoded, every video has a duration" $?
+    art=${WAP_ARTEFACTS:-$tmp/s}
+    mkdir -p "$art"
+    $chrome $flags --window-size=1100,6000 --screenshot="$art/report_screenshot.png" "file://$index" > /dev/null 2>&1
+    [ -s "$art/report_screenshot.png" ]; check "browser screenshot $art/report_screenshot.png" $?
+  fi
+fi
+if [ $fail -ne 0 ]; then echo "report tests failed"; exit 1; fi
+echo "report tests passed"
