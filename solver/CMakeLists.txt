@@ -25,9 +25,14 @@ add_library(wap_solver STATIC
 )
 target_include_directories(wap_solver PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 find_package(Eigen3 REQUIRED NO_MODULE)
-find_package(OpenMP REQUIRED)
+find_package(OpenMP)
 find_library(CHOLMOD_LIBRARY cholmod REQUIRED)
 find_path(CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse REQUIRED)
 target_include_directories(wap_solver PUBLIC ${CHOLMOD_INCLUDE_DIR})
 target_link_libraries(wap_solver PUBLIC tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json
-  Eigen3::Eigen OpenMP::OpenMP_CXX ${CHOLMOD_LIBRARY})
+  Eigen3::Eigen ${CHOLMOD_LIBRARY})
+if(OpenMP_CXX_FOUND)
+  target_link_libraries(wap_solver PUBLIC OpenMP::OpenMP_CXX)
+else() # serial build (e.g. clang without libomp): the pragmas are ignored
+  target_compile_options(wap_solver PRIVATE -Wno-unknown-pragmas)
+endif()

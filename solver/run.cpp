@@ -5,7 +5,7 @@
 #include "forces.h"
 
 #include <nlohmann/json.hpp>
-#include <omp.h>
+#include "threads.h"
 
 #include <chrono>
 #include <cmath>
@@ -66,7 +66,7 @@ int run_prescribed(const CaseConfig& c, const std::filesystem::path& out,
   log << "case " << c.name << ": grid " << grid.nx() << " x " << grid.ny() << " = " << grid.cells()
       << " cells, dx_min " << std::min(grid.x.min_width(), grid.y.min_width()) << ", dt "
       << params.dt << ", nu " << params.nu << ", convection " << fc.convection << ", "
-      << omp_get_max_threads() << " thread(s)\n";
+      << thread_count() << " thread(s)\n";
   const auto t_start = std::chrono::steady_clock::now();
   FlowSolver solver(grid, params, shape.get());
   if (fc.perturbation > 0)
@@ -140,7 +140,7 @@ int run_prescribed(const CaseConfig& c, const std::filesystem::path& out,
   m["nu"] = params.nu;
   m["convection"] = fc.convection;
   m["max_cfl"] = max_cfl;
-  m["threads"] = omp_get_max_threads();
+  m["threads"] = thread_count();
   m["wall_s"] = wall;
   m["ns_per_cell_step"] = solver.steps() > 0 ? 1e9 * wall / (double(solver.steps()) * grid.cells()) : 0;
   m["average_from"] = fc.average_from;

@@ -2,6 +2,7 @@
 
 #include "error.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace wap {
@@ -72,9 +73,13 @@ double SpectralComponent::density(double f) const { return scale_ * unit_shape(f
 double SpectralComponent::energy_between(double f_lo, double f_hi) const {
   if (f_hi <= f_lo)
     return 0.0;
-  // 512 intervals: the JONSWAP peak half-width sigma*fp is resolved by many points for any
-  // bin width used in practice (a bin of the paper's grid is 7.6 swell peak widths wide).
-  return simpson([&](double f) { return density(f); }, f_lo, f_hi, 512);
+  // About 64 intervals per peak width sigma fp (a bin of the paper's grid is 7.6 swell peak
+  // widths wide: ~490 intervals), at least 8, at most 1024: accurate for wide bins and cheap
+  // for the many narrow bins of a fine discretisation.
+  const double width = 0.07 * fp_;
+  const double want = std::ceil(64.0 * (f_hi - f_lo) / width);
+  const int n = 2 * static_cast<int>(std::clamp(want, 8.0, 1024.0) / 2);
+  return simpson([&](double f) { return density(f); }, f_lo, f_hi, n);
 }
 
 } // namespace wap

@@ -8,7 +8,7 @@
 #include "pitch.h"
 
 #include <nlohmann/json.hpp>
-#include <omp.h>
+#include "threads.h"
 
 #include <chrono>
 #include <cmath>
@@ -166,7 +166,7 @@ int run_wap(const CaseConfig& c, const fs::path& out, const RunControl& control)
       << grid.ny() << " = " << grid.cells() << " cells, dx " << s.flow.dx << ", dt " << dt
       << ", " << total << " steps, convection " << s.flow.convection << ", coupling "
       << w.scheme << ", St_w " << s.forcing.St_w << ", f_eff " << s.forcing.f_eff << ", K " << s.K
-      << ", " << omp_get_max_threads() << " thread(s)\n";
+      << ", " << thread_count() << " thread(s)\n";
   std::ofstream ts(ts_path, std::ios::app);
   ts.precision(12);
   const PitchParams pp{w.inertia, s.K, w.damping, w.theta_max};
@@ -376,7 +376,7 @@ int run_wap(const CaseConfig& c, const fs::path& out, const RunControl& control)
     warnings.push_back("coupling not converged in " + std::to_string(r.unconverged) + " steps");
   m["warnings"] = warnings;
   m["performance"] = {{"wall_s", wall},
-                      {"threads", omp_get_max_threads()},
+                      {"threads", thread_count()},
                       {"ns_per_cell_step",
                        r.step > 0 ? 1e9 * wall / (double(r.iterations) * grid.cells()) : 0.0}};
   write_file_atomic(out / "metrics.json", m.dump(2) + "\n");
