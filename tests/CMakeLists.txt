@@ -32,3 +32,5 @@ add_test(NAME cli COMMAND ${CMAKE_COMMAND} -E env WAP=$<TARGET_FILE:wap>
 add_test(NAME report COMMAND ${CMAKE_COMMAND} -E env WAP=$<TARGET_FILE:wap> OMP_NUM_THREADS=1
   bash ${CMAKE_CURRENT_SOURCE_DIR}/report_test.sh ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli report PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=1")
+add_test(NAME interruptions COMMAND ${CMAKE_COMMAND} -E env WAP=$<TARGET_FILE:wap>
+  bash ${CMAKE_CURRENT_SOURCE_DIR}/kill_test.sh)

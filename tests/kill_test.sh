@@ -1,0 +1,81 @@
+#!/usr/bin/env bash
+# Interruptions and determinism of `wap run` (docs/run.md, "what happens when"):
+#  - SIGKILL at random moments, then --resume: every output byte-identical to an
+#    uninterrupted run (the seed of the moments is printed, so a failure can be replayed);
+#  - SIGTERM: a checkpoint, exit 130 and a message; --resume finishes it identically;
+#  - 1 and 2 threads give identical bytes; an unwritable output folder is a clear error.
+set -u
+seed=${WAP_KILL_SEED:-$(date +%s)}
+RANDOM=$seed
+echo "kill moments seed: $seed (WAP_KILL_SEED=$seed to replay)"
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+fail=0
+check() { if [ "$2" -eq 0 ]; then echo "ok   $1"; else echo "FAIL $1"; fail=1; fi; }
+cat > "$tmp/case.toml" <<'TOML'
+name = "kill"
+[sea_state]
+hs_wind = 1.5
+[pitch]
+f_ratio = 5.0
+[simulation]
+dx = 0.06
+ramp_time = 0.5
+t_end = 4.0
+checkpoint_every = 20
+fields_every = 0.25
+TOML
+same() { # run dir A, run dir B
+  cmp -s "$1/timeseries.csv" "$2/timeseries.csv" && cmp -s "$1/fields.pvd" "$2/fields.pvd" &&
+    diff -rq "$1/fields" "$2/fields" > /dev/null && diff -rq "$1/body" "$2/body" > /dev/null &&
+    diff <(grep -v -e wall_s -e ns_per_cell -e '"threads"' "$1/metrics.json") \
+         <(grep -v -e wall_s -e ns_per_cell -e '"threads"' "$2/metrics.json") > /dev/null
+}
+"$WAP" run "$tmp/case.toml" --out "$tmp/ref" --threads 1 > /dev/null 2>&1
+check "reference run" $?
+"$WAP" run "$tmp/case.toml" --out "$tmp/two" --threads 2 > /dev/null 2>&1
+same "$tmp/ref" "$tmp/two"; check "1 and 2 threads give identical bytes" $?
+"$WAP" run "$tmp/case.toml" --out "$tmp/again" --threads 1 > /dev/null 2>&1
+same "$tmp/ref" "$tmp/again"; check "the same case twice gives identical bytes" $?
+
+for trial in 1 2 3; do
+  d="$tmp/k$trial"
+  kills=0
+  "$WAP" run "$tmp/case.toml" --out "$d" --threads 1 > /dev/null 2>&1 &
+  pid=$!
+  for round in 1 2; do
+    sleep "0.$((RANDOM % 9 + 1))"
+    if kill -9 "$pid" 2>/dev/null; then kills=$((kills + 1)); fi
+    wait "$pid" 2>/dev/null
+    if [ -f "$d/checkpoint/state.bin" ]; then
+      "$WAP" run --resume "$d" --threads 1 > /dev/null 2>&1 &
+    else
+      "$WAP" run "$tmp/case.toml" --out "$d" --threads 1 > /dev/null 2>&1 &
+    fi
+    pid=$!
+  done
+  wait "$pid"
+  rc=$?
+  if [ $rc -ne 0 ]; then "$WAP" run --resume "$d" --threads 1 > /dev/null 2>&1; fi
+  same "$tmp/ref" "$d"; check "trial $trial: $kills SIGKILLs, then --resume: identical outputs" $?
+done
+
+"$WAP" run "$tmp/case.toml" --out "$tmp/term" --threads 1 > "$tmp/term.out" 2> "$tmp/term.err" &
+pid=$!
+sleep 1
+kill -TERM "$pid"
+wait "$pid"
+rc=$?
+if [ -f "$tmp/term/metrics.json" ]; then
+  echo "skip SIGTERM check (the run finished within a second)"
+else
+  [ $rc -eq 130 ] && grep -q "checkpoint written" "$tmp/term.err"; check "SIGTERM: exit 130 with a message" $?
+  "$WAP" run --resume "$tmp/term" --threads 1 > /dev/null 2>&1
+  same "$tmp/ref" "$tmp/term"; check "SIGTERM then --resume: identical outputs" $?
+fi
+
+"$WAP" run "$tmp/case.toml" --out /proc/wap-cannot-write > /dev/null 2> "$tmp/err"
+rc=$?
+[ $rc -ne 0 ] && grep -q "cannot" "$tmp/err" && [ "$(wc -l < "$tmp/err")" -eq 1 ]; check "unwritable folder: one clear line ($(cat "$tmp/err"))" $?
+if [ $fail -ne 0 ]; then echo "interruption tests failed"; exit 1; fi
+echo "interruption tests passed"
