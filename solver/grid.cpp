@@ -2,8 +2,11 @@
 
 #include "error.h"
 
+#include <unistd.h>
+
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <string>
 
 namespace wap {
@@ -77,6 +80,24 @@ double Axis::max_ratio() const {
   for (std::size_t i = 1; i < w.size(); ++i)
     r = std::max(r, std::max(w[i] / w[i - 1], w[i - 1] / w[i]));
   return r;
+}
+
+double estimated_bytes(const Grid& g) {
+  const double n = static_cast<double>(g.cells());
+  return n * (100.0 * 8.0 + 6.0 * std::log2(std::max(n, 2.0)) * 12.0);
+}
+
+void check_memory(const Grid& g) {
+  const double need = estimated_bytes(g);
+  const double have = static_cast<double>(sysconf(_SC_PHYS_PAGES)) * sysconf(_SC_PAGE_SIZE);
+  if (have > 0 && need > 0.8 * have) {
+    char msg[256];
+    std::snprintf(msg, sizeof msg,
+                  "the grid of %lld cells needs about %.1f GB (fields and the Cholesky factor); "
+                  "this machine has %.1f GB: use a coarser dx or a smaller refined box",
+                  static_cast<long long>(g.cells()), need / 1e9, have / 1e9);
+    throw InputError(msg);
+  }
 }
 
 Axis uniform_axis(double lo, double hi, int n) {

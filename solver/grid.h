@@ -39,4 +39,12 @@ struct Grid {
   long long cells() const { return static_cast<long long>(nx()) * ny(); }
 };
 
+// Bytes a flow solver on this grid needs, estimated before anything is allocated: about 100
+// doubles of fields per cell and a Cholesky factor of ~6 log2(N) entries per cell (nested
+// dissection fill of a 2D Laplacian), 12 bytes each.
+double estimated_bytes(const Grid& g);
+// Throws InputError, with the estimate and the machine's memory in the message, when the
+// estimate exceeds 80 % of the physical memory.
+void check_memory(const Grid& g);
+
 } // namespace wap

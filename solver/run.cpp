@@ -50,6 +50,7 @@ int run_prescribed(const CaseConfig& c, const std::filesystem::path& out,
     write_file_atomic(out / "case.toml", s.str());
   }
   const Grid grid = make_grid(fc);
+  check_memory(grid);
   const auto shape = make_shape(fc, c.directory);
   FlowParams params;
   params.nu = fc.viscosity();

@@ -121,6 +121,7 @@ int run_wap(const CaseConfig& c, const fs::path& out, const RunControl& control)
   const WapConfig& w = *c.wap;
   const WapSetup s = make_wap_setup(c.waves, w);
   const Grid grid = make_grid(s.flow);
+  check_memory(grid);
   const auto shape = make_shape(s.flow, c.directory);
   FlowParams fp;
   fp.nu = s.flow.nu;

@@ -46,3 +46,20 @@ TEST(Grid, CellLookup) {
   EXPECT_EQ(a.cell_of(-1), 0);
   EXPECT_EQ(a.cell_of(2), 9);
 }
+
+TEST(Grid, MemoryEstimateRefusesGridsThatCannotFit) {
+  Grid small;
+  small.x = uniform_axis(0, 1, 100);
+  small.y = uniform_axis(0, 1, 100);
+  EXPECT_NO_THROW(check_memory(small));
+  EXPECT_GT(estimated_bytes(small), 1e4 * 800);
+  Grid huge; // 4e10 cells: terabytes
+  huge.x = uniform_axis(0, 1, 200000);
+  huge.y = uniform_axis(0, 1, 200000);
+  try {
+    check_memory(huge);
+    FAIL() << "a 4e10-cell grid was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("GB"), std::string::npos) << e.what();
+  }
+}
