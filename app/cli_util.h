@@ -2,7 +2,6 @@
 // Small helpers shared by the subcommands: range validators whose message names the range,
 // and number formatting for tables.
 #include <CLI/CLI.hpp>
-
 #include <cmath>
 #include <filesystem>
 #include <sstream>
@@ -13,7 +12,7 @@ namespace wap::cli {
 // A validator that accepts lo <= x (or lo < x when open) and x <= hi, finite.
 inline CLI::Validator in_range(double lo, double hi, bool lo_open = false) {
   std::ostringstream d;
-  d << (lo_open ? "(" : "[") << lo << ", " << (std::isinf(hi) ? std::string("inf)") : "") ;
+  d << (lo_open ? "(" : "[") << lo << ", " << (std::isinf(hi) ? std::string("inf)") : "");
   if (!std::isinf(hi))
     d << hi << "]";
   const std::string desc = d.str();

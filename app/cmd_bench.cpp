@@ -5,13 +5,12 @@
 #include "flow.h"
 #include "forces.h"
 
-#include <nlohmann/json.hpp>
-#include <omp.h>
-
 #include <chrono>
 #include <cmath>
 #include <iostream>
 #include <memory>
+#include <nlohmann/json.hpp>
+#include <omp.h>
 
 namespace wap::cli {
 
@@ -31,14 +30,23 @@ Action add_bench(CLI::App& app) {
   cmd->add_option("--cells", o->cells, "Approximate number of grid cells")
       ->check(CLI::Range(1000L, 20000000L))
       ->capture_default_str();
-  cmd->add_option("--steps", o->steps, "Timed steps per sample")->check(CLI::Range(1, 100000))->capture_default_str();
-  cmd->add_option("--warmup", o->warmup, "Untimed steps first")->check(CLI::Range(0, 100000))->capture_default_str();
-  cmd->add_option("--samples", o->samples, "Samples; the fastest is reported")->check(CLI::Range(1, 100))->capture_default_str();
-  cmd->add_option("--threads", o->threads, "OpenMP threads (0: all cores)")->check(CLI::Range(0, 1024))->capture_default_str();
+  cmd->add_option("--steps", o->steps, "Timed steps per sample")
+      ->check(CLI::Range(1, 100000))
+      ->capture_default_str();
+  cmd->add_option("--warmup", o->warmup, "Untimed steps first")
+      ->check(CLI::Range(0, 100000))
+      ->capture_default_str();
+  cmd->add_option("--samples", o->samples, "Samples; the fastest is reported")
+      ->check(CLI::Range(1, 100))
+      ->capture_default_str();
+  cmd->add_option("--threads", o->threads, "OpenMP threads (0: all cores)")
+      ->check(CLI::Range(0, 1024))
+      ->capture_default_str();
   cmd->add_option("--convection", o->convection, "central or quick")
       ->check(CLI::IsMember({"central", "quick"}))
       ->capture_default_str();
-  cmd->add_flag("--json", o->json, "Print JSON: cells, steps, threads, ns_per_cell_step, breakdown");
+  cmd->add_flag("--json", o->json,
+                "Print JSON: cells, steps, threads, ns_per_cell_step, breakdown");
   return [o]() {
     if (o->threads > 0)
       omp_set_num_threads(o->threads);
@@ -84,7 +92,8 @@ Action add_bench(CLI::App& app) {
       const auto t0 = std::chrono::steady_clock::now();
       for (int k = 0; k < o->steps; ++k)
         advance();
-      const double dt = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      const double dt =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       if (dt < best) {
         best = dt;
         const auto& a = s.timing();
@@ -109,7 +118,8 @@ Action add_bench(CLI::App& app) {
                          {"poisson", best_split.poisson * per},
                          {"projection_and_rest", best_split.other * per},
                          {"forces", (best - best_split.rhs - best_split.ib - best_split.poisson -
-                                     best_split.other) * per}}},
+                                     best_split.other) *
+                                        per}}},
                        {"poisson_factor_s", s.poisson_factor_seconds()}};
       std::cout << j.dump(2) << "\n";
     } else {

@@ -34,9 +34,12 @@ int run_self(const std::vector<std::string>& args) {
 Action add_demo(CLI::App& app) {
   auto o = std::make_shared<DemoOptions>();
   CLI::App* cmd = app.add_subcommand(
-      "demo", "The embedded default: a small study (cases/quick.toml), a movie and the HTML report");
+      "demo",
+      "The embedded default: a small study (cases/quick.toml), a movie and the HTML report");
   cmd->add_option("--out", o->out, "Output folder")->capture_default_str();
-  cmd->add_option("--jobs", o->jobs, "Cases at a time (0: one per core)")->check(CLI::Range(0, 1024))->capture_default_str();
+  cmd->add_option("--jobs", o->jobs, "Cases at a time (0: one per core)")
+      ->check(CLI::Range(0, 1024))
+      ->capture_default_str();
   cmd->add_flag("--resume", o->resume, "Keep the cases a previous demo finished");
   return [o]() {
     fs::create_directories(o->out);
@@ -45,9 +48,10 @@ Action add_demo(CLI::App& app) {
     const StudyConfig s = load_study(study);
     const int jobs = o->jobs > 0 ? o->jobs : std::max(1u, std::thread::hardware_concurrency());
     std::cout << "wap demo: study '" << s.name << "' (" << expand(s).size() << " cases, " << jobs
-              << " at a time) into " << o->out << "\n" << std::flush;
-    std::vector<std::string> args{"study", "run", study.string(), "--out", o->out, "--jobs",
-                                  std::to_string(jobs)};
+              << " at a time) into " << o->out << "\n"
+              << std::flush;
+    std::vector<std::string> args{"study", "run",    study.string(),      "--out",
+                                  o->out,  "--jobs", std::to_string(jobs)};
     if (o->resume)
       args.push_back("--resume");
     if (run_self(args) != 0)

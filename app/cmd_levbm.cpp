@@ -5,11 +5,10 @@
 #include "error.h"
 #include "lev_model.h"
 
-#include <nlohmann/json.hpp>
-
 #include <iomanip>
 #include <iostream>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <sstream>
 
 namespace wap::cli {
@@ -40,8 +39,12 @@ Action add_levbm(CLI::App& app) {
       ->check(in_range(-1.6, 1.6))
       ->capture_default_str();
   cmd->add_flag("--json", o->json, "Print JSON (an object, or an array with --csv range)");
-  cmd->add_option("--from", o->from, "Range start St_w for --csv")->check(in_range(0, 100))->capture_default_str();
-  cmd->add_option("--to", o->to, "Range end St_w for --csv")->check(in_range(0, 100))->capture_default_str();
+  cmd->add_option("--from", o->from, "Range start St_w for --csv")
+      ->check(in_range(0, 100))
+      ->capture_default_str();
+  cmd->add_option("--to", o->to, "Range end St_w for --csv")
+      ->check(in_range(0, 100))
+      ->capture_default_str();
   cmd->add_option("--n", o->n, "Points in the range (inclusive ends)")
       ->check(CLI::Range(2, 1000000))
       ->capture_default_str();
@@ -78,8 +81,8 @@ Action add_levbm(CLI::App& app) {
     if (o->json) {
       std::cout << to_json(p).dump(2) << "\n";
     } else {
-      std::cout << "LEV-based model (K = " << num(o->params.K) << ", theta_s = "
-                << num(o->params.theta_s) << ")\n"
+      std::cout << "LEV-based model (K = " << num(o->params.K)
+                << ", theta_s = " << num(o->params.theta_s) << ")\n"
                 << "  St_w          " << num(p.St_w, 5) << "\n"
                 << "  theta0_opt    " << num(p.theta0_opt, 5) << " rad ("
                 << num(p.theta0_opt * 180.0 / 3.14159265358979323846, 4) << " deg)\n"

@@ -8,13 +8,12 @@
 #include "frame_labels.h"
 #include "movie.h"
 
-#include <unistd.h>
-
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <unistd.h>
 
 namespace wap::cli {
 
@@ -34,13 +33,20 @@ struct RenderOptions {
 Action add_render(CLI::App& app) {
   auto o = std::make_shared<RenderOptions>();
   CLI::App* cmd = app.add_subcommand(
-      "render", "PNG frames, a snapshot strip and a movie of a run's vorticity (no display needed)");
-  cmd->add_option("RUN", o->run, "Run directory with fields.pvd")->required()->check(CLI::ExistingDirectory);
+      "render",
+      "PNG frames, a snapshot strip and a movie of a run's vorticity (no display needed)");
+  cmd->add_option("RUN", o->run, "Run directory with fields.pvd")
+      ->required()
+      ->check(CLI::ExistingDirectory);
   cmd->add_option("--range", o->range, "Colormap range: omega_z C/U in [-range, range]")
       ->check(in_range(0, 1e6, true))
       ->capture_default_str();
-  cmd->add_option("--width", o->width, "Frame width (pixels)")->check(CLI::Range(64, 8192))->capture_default_str();
-  cmd->add_option("--height", o->height, "Frame height (pixels)")->check(CLI::Range(64, 8192))->capture_default_str();
+  cmd->add_option("--width", o->width, "Frame width (pixels)")
+      ->check(CLI::Range(64, 8192))
+      ->capture_default_str();
+  cmd->add_option("--height", o->height, "Frame height (pixels)")
+      ->check(CLI::Range(64, 8192))
+      ->capture_default_str();
   cmd->add_option("--view", o->view,
                   "View box x0 x1 y0 y1 (chords); default x in [-1, 4], the frame's aspect")
       ->expected(4);
@@ -48,11 +54,15 @@ Action add_render(CLI::App& app) {
                   "none: fixed view; heave: centred on the foil in y; both: in x and y")
       ->check(CLI::IsMember({"none", "heave", "both"}))
       ->capture_default_str();
-  cmd->add_option("--every", o->every, "Render every k-th field output")->check(CLI::Range(1, 1000000))->capture_default_str();
+  cmd->add_option("--every", o->every, "Render every k-th field output")
+      ->check(CLI::Range(1, 1000000))
+      ->capture_default_str();
   cmd->add_option("--movie", o->movie, "Movie file (default RUN/movie.mp4, or .webm with --webm)");
   cmd->add_flag("--webm", o->webm, "VP9 webm instead of H.264 mp4");
   cmd->add_flag("--no-movie", o->no_movie, "Frames only");
-  cmd->add_option("--fps", o->fps, "Movie frames per second")->check(in_range(0.1, 240))->capture_default_str();
+  cmd->add_option("--fps", o->fps, "Movie frames per second")
+      ->check(in_range(0.1, 240))
+      ->capture_default_str();
   cmd->add_option("--snapshots", o->snapshots,
                   "Also write RUN/snapshots.png: N instants evenly spread, in a 3-column strip")
       ->check(CLI::Range(0, 64));
@@ -97,11 +107,13 @@ Action add_render(CLI::App& app) {
       std::snprintf(name, sizeof name, "frame_%05d.png", written++);
       render::write_png(renderer.render(lf.frame), (run / "frames" / name).string());
       if (tty)
-        std::fprintf(stderr, "\r  frame %d/%zu", written, (entries.size() + o->every - 1) / o->every);
+        std::fprintf(stderr, "\r  frame %d/%zu", written,
+                     (entries.size() + o->every - 1) / o->every);
     }
     if (tty)
       std::fprintf(stderr, "\n");
-    const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const double secs =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     std::cout << "wrote " << written << " frames to " << (run / "frames").string() << " ("
               << num(written / secs, 3) << " frames/s, reading included)\n";
     if (o->snapshots > 0) {
@@ -123,11 +135,12 @@ Action add_render(CLI::App& app) {
       std::cout << "wrote " << (run / "snapshots.png").string() << "\n";
     }
     if (!o->no_movie && written > 0) {
-      const fs::path movie = o->movie.empty() ? run / (o->webm ? "movie.webm" : "movie.mp4") : fs::path(o->movie);
+      const fs::path movie =
+          o->movie.empty() ? run / (o->webm ? "movie.webm" : "movie.mp4") : fs::path(o->movie);
       render::encode_movie((run / "frames" / "frame_%05d.png").string(), o->fps, movie, o->webm);
       const render::MovieInfo mi = render::probe_movie(movie);
-      std::cout << "wrote " << movie.string() << " (" << mi.codec << ", " << mi.frames << " frames, "
-                << num(mi.duration, 3) << " s)\n";
+      std::cout << "wrote " << movie.string() << " (" << mi.codec << ", " << mi.frames
+                << " frames, " << num(mi.duration, 3) << " s)\n";
     }
     return 0;
   };

@@ -11,13 +11,25 @@ namespace wap::cli {
 Action add_report(CLI::App& app) {
   auto dir = std::make_shared<std::string>();
   auto o = std::make_shared<report::ReportOptions>();
-  CLI::App* cmd = app.add_subcommand("report", "The HTML report (paper-style figures) of a study directory");
-  cmd->add_option("DIR", *dir, "Study directory (with summary.csv)")->required()->check(CLI::ExistingDirectory);
-  cmd->add_option("--chord", o->design.chord_m, "Design table: chord C* (m)")->check(in_range(0, 1e4, true))->capture_default_str();
-  cmd->add_option("--speed", o->design.speed_m_s, "Design table: speed U* (m/s)")->check(in_range(0, 1e4, true))->capture_default_str();
-  cmd->add_option("--span", o->design.span_m, "Design table: span b* (m)")->check(in_range(0, 1e4, true))->capture_default_str();
-  cmd->add_option("--density", o->design.density_kg_m3, "Design table: water density (kg/m^3)")->check(in_range(0, 1e5, true))->capture_default_str();
-  cmd->add_option("--signals", o->signals_case, "Sea state whose h and theta are plotted (default: the first)");
+  CLI::App* cmd =
+      app.add_subcommand("report", "The HTML report (paper-style figures) of a study directory");
+  cmd->add_option("DIR", *dir, "Study directory (with summary.csv)")
+      ->required()
+      ->check(CLI::ExistingDirectory);
+  cmd->add_option("--chord", o->design.chord_m, "Design table: chord C* (m)")
+      ->check(in_range(0, 1e4, true))
+      ->capture_default_str();
+  cmd->add_option("--speed", o->design.speed_m_s, "Design table: speed U* (m/s)")
+      ->check(in_range(0, 1e4, true))
+      ->capture_default_str();
+  cmd->add_option("--span", o->design.span_m, "Design table: span b* (m)")
+      ->check(in_range(0, 1e4, true))
+      ->capture_default_str();
+  cmd->add_option("--density", o->design.density_kg_m3, "Design table: water density (kg/m^3)")
+      ->check(in_range(0, 1e5, true))
+      ->capture_default_str();
+  cmd->add_option("--signals", o->signals_case,
+                  "Sea state whose h and theta are plotted (default: the first)");
   return [dir, o]() {
     std::cout << report::write_report(*dir, *o).string() << "\n";
     return 0;

@@ -7,14 +7,13 @@
 #include "run.h"
 #include "wap_run.h"
 
-#include <omp.h>
-#include <unistd.h>
-
 #include <chrono>
 #include <csignal>
 #include <cstdio>
 #include <iostream>
 #include <memory>
+#include <omp.h>
+#include <unistd.h>
 
 namespace wap::cli {
 
@@ -22,7 +21,9 @@ namespace {
 // The one piece of global state in wap: a signal handler can reach nothing else. It only
 // records the request; the run loop polls it, writes a checkpoint and returns.
 volatile std::sig_atomic_t g_stop_signal = 0;
-extern "C" void on_stop_signal(int sig) { g_stop_signal = sig; }
+extern "C" void on_stop_signal(int sig) {
+  g_stop_signal = sig;
+}
 
 struct RunOptions {
   std::string case_file, out, resume;
@@ -46,9 +47,10 @@ Action add_run(CLI::App& app) {
   auto* case_opt = cmd->add_option("CASE", o->case_file, "Case file (TOML, see docs/cases.md)")
                        ->check(CLI::ExistingFile);
   cmd->add_option("--out", o->out, "Run directory (default: runs/<case name>)");
-  auto* resume_opt = cmd->add_option("--resume", o->resume,
-                                     "Continue the WAP run in this run directory from its checkpoint")
-                         ->check(CLI::ExistingDirectory);
+  auto* resume_opt =
+      cmd->add_option("--resume", o->resume,
+                      "Continue the WAP run in this run directory from its checkpoint")
+          ->check(CLI::ExistingDirectory);
   resume_opt->excludes(case_opt);
   cmd->add_option("--threads", o->threads, "OpenMP threads (0: all cores)")
       ->check(CLI::Range(0, 1024))
@@ -84,10 +86,10 @@ Action add_run(CLI::App& app) {
         if (!should_print(p.step, p.total_steps))
           return;
         const double eta = p.step > 0 ? p.wall * (p.total_steps - p.step) / p.step : 0.0;
-        std::fprintf(stderr,
-                     "\r  step %lld/%lld  t = %.2f/%.2f  CT = %+.3f (mean %+.3f)  theta = %+.3f  ETA %s   ",
-                     p.step, p.total_steps, p.t, p.t_end, p.CT, p.CT_mean, p.theta,
-                     eta_text(eta).c_str());
+        std::fprintf(
+            stderr,
+            "\r  step %lld/%lld  t = %.2f/%.2f  CT = %+.3f (mean %+.3f)  theta = %+.3f  ETA %s   ",
+            p.step, p.total_steps, p.t, p.t_end, p.CT, p.CT_mean, p.theta, eta_text(eta).c_str());
       };
       rc = run_wap(c, out, ctl);
       if (tty)

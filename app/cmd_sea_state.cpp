@@ -5,12 +5,11 @@
 #include "commands.h"
 #include "error.h"
 
-#include <nlohmann/json.hpp>
-
 #include <iomanip>
 #include <iostream>
 #include <limits>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <sstream>
 
 namespace wap::cli {
@@ -85,8 +84,9 @@ void print_table(const WaveConfig& c, const WaveForcing& w) {
   for (const auto& comp : w.sea->components())
     std::cout << "  " << std::left << std::setw(10) << comp.name() << "  " << std::setw(7)
               << num(comp.Hs(), 4) << "  " << std::setw(7) << num(comp.fp(), 4) << "  "
-              << std::setw(7) << (comp.shape() == SpectrumShape::jonswap ? num(comp.gamma(), 3) : "-")
-              << "  " << num(comp.energy(), 6) << "\n";
+              << std::setw(7)
+              << (comp.shape() == SpectrumShape::jonswap ? num(comp.gamma(), 3) : "-") << "  "
+              << num(comp.energy(), 6) << "\n";
   std::cout << std::right;
   std::cout << "  E_total   " << num(w.E_total, 6) << "\n";
   if (w.lambda_E)
@@ -115,12 +115,14 @@ Action add_sea_state(CLI::App& app) {
                                    "f_eff with the bimodal state's energy or St_w)")
                        ->check(CLI::IsMember({"bimodal", "unimodal", "sinusoid"}))
                        ->capture_default_str());
-  direct.push_back(cmd->add_option("--hs-swell", w.hs_swell, "Swell significant wave height Hs_S / C")
-                       ->check(in_range(0, INFINITY))
-                       ->capture_default_str());
-  direct.push_back(cmd->add_option("--hs-wind", w.hs_wind, "Wind-sea significant wave height Hs_W / C")
-                       ->check(in_range(0, INFINITY))
-                       ->capture_default_str());
+  direct.push_back(
+      cmd->add_option("--hs-swell", w.hs_swell, "Swell significant wave height Hs_S / C")
+          ->check(in_range(0, INFINITY))
+          ->capture_default_str());
+  direct.push_back(
+      cmd->add_option("--hs-wind", w.hs_wind, "Wind-sea significant wave height Hs_W / C")
+          ->check(in_range(0, INFINITY))
+          ->capture_default_str());
   direct.push_back(cmd->add_option("--fp-swell", w.fp_swell, "Swell peak frequency f_pS C / U")
                        ->check(in_range(0, INFINITY, true))
                        ->capture_default_str());
@@ -130,9 +132,10 @@ Action add_sea_state(CLI::App& app) {
   direct.push_back(cmd->add_option("--gamma-swell", w.gamma_swell, "Swell JONSWAP peak enhancement")
                        ->check(in_range(1, INFINITY))
                        ->capture_default_str());
-  direct.push_back(cmd->add_option("--gamma-wind", w.gamma_wind, "Wind-sea JONSWAP peak enhancement")
-                       ->check(in_range(1, INFINITY))
-                       ->capture_default_str());
+  direct.push_back(
+      cmd->add_option("--gamma-wind", w.gamma_wind, "Wind-sea JONSWAP peak enhancement")
+          ->check(in_range(1, INFINITY))
+          ->capture_default_str());
   direct.push_back(cmd->add_option("--shape", w.shape, "Unimodal spectrum shape")
                        ->check(CLI::IsMember({"jonswap", "bretschneider"}))
                        ->capture_default_str());
@@ -158,8 +161,8 @@ Action add_sea_state(CLI::App& app) {
                                    "Bin energy: 'integrated' over the bin or 'point' S(f_j) df")
                        ->check(CLI::IsMember({"integrated", "point"}))
                        ->capture_default_str());
-  direct.push_back(cmd->add_option("--seed", w.seed, "Case seed of the random phases")
-                       ->capture_default_str());
+  direct.push_back(
+      cmd->add_option("--seed", w.seed, "Case seed of the random phases")->capture_default_str());
   for (auto* opt : direct)
     opt->excludes(case_opt);
   cmd->add_option("--realization", w.realization, "Realization index R (1, 2, 3 are R1-R3)")

@@ -6,19 +6,18 @@
 #include "lev_model.h"
 #include "study.h"
 
-#include <fcntl.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
 #include <chrono>
 #include <csignal>
 #include <cstdio>
+#include <fcntl.h>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <map>
 #include <memory>
 #include <sstream>
+#include <sys/wait.h>
+#include <unistd.h>
 
 namespace wap::cli {
 
@@ -32,7 +31,6 @@ struct StudyOptions {
   std::string partition, time_limit = "24:00:00";
   int cpus = 1;
 };
-
 
 // Writes every case file of the study; returns the cases.
 std::vector<StudyCase> prepare(const StudyOptions& o, const StudyConfig& s) {
@@ -122,11 +120,13 @@ int run_local(const StudyOptions& o) {
     const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     const double per = done + failed > 0 ? el / (done + failed) : 0.0;
     const double eta = per * (todo.size() - done - failed) / std::max(1, o.jobs);
-    std::fprintf(stderr, "\r  study %s: %zu/%zu done, %zu running, %zu failed%s, ETA %s   ",
-                 s.name.c_str(), done + skipped, cases.size(), running.size(), failed,
-                 skipped ? (", " + std::to_string(skipped) + " kept").c_str() : "",
-                 per > 0 ? (std::to_string(int(eta / 60)) + "m" + std::to_string(int(eta) % 60) + "s").c_str()
-                         : "?");
+    std::fprintf(
+        stderr, "\r  study %s: %zu/%zu done, %zu running, %zu failed%s, ETA %s   ", s.name.c_str(),
+        done + skipped, cases.size(), running.size(), failed,
+        skipped ? (", " + std::to_string(skipped) + " kept").c_str() : "",
+        per > 0
+            ? (std::to_string(int(eta / 60)) + "m" + std::to_string(int(eta) % 60) + "s").c_str()
+            : "?");
   };
   while (next < todo.size() || !running.empty()) {
     while (next < todo.size() && static_cast<int>(running.size()) < o.jobs) {
@@ -136,7 +136,8 @@ int run_local(const StudyOptions& o) {
       if (fs::exists(run / "checkpoint" / "state.bin") && fs::exists(run / "case.toml") && o.resume)
         args.insert(args.end(), {"--resume", run.string()});
       else
-        args.insert(args.end(), {(dir / "cases" / (cases[k].id + ".toml")).string(), "--out", run.string()});
+        args.insert(args.end(),
+                    {(dir / "cases" / (cases[k].id + ".toml")).string(), "--out", run.string()});
       args.insert(args.end(), {"--threads", std::to_string(o.threads), "--quiet"});
       running[launch(args, dir / "runs" / (cases[k].id + ".log"))] = k;
     }
@@ -154,9 +155,10 @@ int run_local(const StudyOptions& o) {
       ++done;
     } else {
       ++failed;
-      failures[k] = WIFEXITED(status) ? "wap run exited with " + std::to_string(WEXITSTATUS(status)) +
-                                            " (see runs/" + cases[k].id + ".log)"
-                                      : "killed by signal " + std::to_string(WTERMSIG(status));
+      failures[k] = WIFEXITED(status)
+                        ? "wap run exited with " + std::to_string(WEXITSTATUS(status)) +
+                              " (see runs/" + cases[k].id + ".log)"
+                        : "killed by signal " + std::to_string(WTERMSIG(status));
     }
     write_summary(dir, cases, failures);
   }
@@ -193,7 +195,8 @@ int write_slurm(const StudyOptions& o) {
     << "if [ -f \"$run/checkpoint/state.bin\" ] && [ ! -f \"$run/metrics.json\" ]; then\n"
     << "  exec " << wap << " run --resume \"$run\" --threads \"$SLURM_CPUS_PER_TASK\" --quiet\n"
     << "fi\n"
-    << "exec " << wap << " run \"$case\" --out \"$run\" --threads \"$SLURM_CPUS_PER_TASK\" --quiet\n";
+    << "exec " << wap
+    << " run \"$case\" --out \"$run\" --threads \"$SLURM_CPUS_PER_TASK\" --quiet\n";
   write_file_atomic(dir / "array.sbatch", a.str());
   std::ostringstream r;
   r << "#!/bin/bash\n"
@@ -205,16 +208,20 @@ int write_slurm(const StudyOptions& o) {
   if (!o.partition.empty())
     r << "#SBATCH --partition=" << o.partition << "\n";
   r << "set -euo pipefail\n"
-    << wap << " study summarize " << (dir / "study.toml").string() << " --out " << dir.string() << "\n"
+    << wap << " study summarize " << (dir / "study.toml").string() << " --out " << dir.string()
+    << "\n"
     << wap << " report " << dir.string() << "\n";
   write_file_atomic(dir / "report.sbatch", r.str());
   std::ostringstream sub;
-  sub << "#!/bin/bash\n# submits the array, then the report after it (afterany)\nset -euo pipefail\n"
+  sub << "#!/bin/bash\n# submits the array, then the report after it (afterany)\nset -euo "
+         "pipefail\n"
       << "jid=$(sbatch --parsable " << (dir / "array.sbatch").string() << ")\n"
-      << "rid=$(sbatch --parsable --dependency=afterany:${jid%%;*} " << (dir / "report.sbatch").string() << ")\n"
+      << "rid=$(sbatch --parsable --dependency=afterany:${jid%%;*} "
+      << (dir / "report.sbatch").string() << ")\n"
       << "echo \"array job $jid, report job $rid\"\n";
   write_file_atomic(dir / "submit.sh", sub.str());
-  fs::permissions(dir / "submit.sh", fs::perms::owner_all | fs::perms::group_read | fs::perms::others_read);
+  fs::permissions(dir / "submit.sh",
+                  fs::perms::owner_all | fs::perms::group_read | fs::perms::others_read);
   std::cout << "wrote " << (dir / "array.sbatch").string() << " (" << cases.size() << " tasks), "
             << (dir / "report.sbatch").string() << " and " << (dir / "submit.sh").string() << "\n";
   if (o.submit)
@@ -228,19 +235,30 @@ Action add_study(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("study", "Run a parametric study (local processes or Slurm)");
   cmd->require_subcommand(1);
   auto common = [&](CLI::App* c) {
-    c->add_option("STUDY", o->study, "Study file (TOML, see docs/study.md)")->required()->check(CLI::ExistingFile);
+    c->add_option("STUDY", o->study, "Study file (TOML, see docs/study.md)")
+        ->required()
+        ->check(CLI::ExistingFile);
     c->add_option("--out", o->out, "Study directory")->required();
   };
   CLI::App* run = cmd->add_subcommand("run", "Run every case as its own `wap run` process");
   common(run);
-  run->add_option("--jobs", o->jobs, "Cases at a time")->check(CLI::Range(1, 1024))->capture_default_str();
-  run->add_option("--threads", o->threads, "Threads per case")->check(CLI::Range(1, 1024))->capture_default_str();
-  run->add_flag("--resume", o->resume, "Keep finished cases; continue interrupted ones from their checkpoints");
-  CLI::App* slurm = cmd->add_subcommand("slurm", "Write (and --submit) an sbatch job array and a report job");
+  run->add_option("--jobs", o->jobs, "Cases at a time")
+      ->check(CLI::Range(1, 1024))
+      ->capture_default_str();
+  run->add_option("--threads", o->threads, "Threads per case")
+      ->check(CLI::Range(1, 1024))
+      ->capture_default_str();
+  run->add_flag("--resume", o->resume,
+                "Keep finished cases; continue interrupted ones from their checkpoints");
+  CLI::App* slurm =
+      cmd->add_subcommand("slurm", "Write (and --submit) an sbatch job array and a report job");
   common(slurm);
   slurm->add_option("--partition", o->partition, "Slurm partition");
-  slurm->add_option("--time", o->time_limit, "Time limit per task (HH:MM:SS)")->capture_default_str();
-  slurm->add_option("--cpus", o->cpus, "CPUs per task")->check(CLI::Range(1, 1024))->capture_default_str();
+  slurm->add_option("--time", o->time_limit, "Time limit per task (HH:MM:SS)")
+      ->capture_default_str();
+  slurm->add_option("--cpus", o->cpus, "CPUs per task")
+      ->check(CLI::Range(1, 1024))
+      ->capture_default_str();
   slurm->add_flag("--submit", o->submit, "Submit both jobs with sbatch");
   CLI::App* sum = cmd->add_subcommand("summarize", "Rebuild summary.csv from the run directories");
   common(sum);

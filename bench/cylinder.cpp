@@ -25,8 +25,8 @@ int main(int argc, char** argv) {
   p.max_cfl = 1.0;
   auto shape = make_ellipse(0.5, 0.5, {0, 0});
   FlowSolver s(g, p, shape.get());
-  std::printf("grid %d x %d = %lld cells, dt = %g, factor %.2f s\n", g.nx(), g.ny(), g.cells(), p.dt,
-              s.poisson_factor_seconds());
+  std::printf("grid %d x %d = %lld cells, dt = %g, factor %.2f s\n", g.nx(), g.ny(), g.cells(),
+              p.dt, s.poisson_factor_seconds());
   const auto t0 = std::chrono::steady_clock::now();
   std::vector<double> t, cd, cl;
   while (s.time() < T) {

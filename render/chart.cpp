@@ -3,6 +3,7 @@
 #include "offscreen.h"
 #include "vorticity_scene.h"
 
+#include <algorithm>
 #include <vtkAxis.h>
 #include <vtkBrush.h>
 #include <vtkChartLegend.h>
@@ -21,15 +22,12 @@
 #include <vtkTextProperty.h>
 #include <vtkWindowToImageFilter.h>
 
-#include <algorithm>
-
 namespace wap::render {
 
 std::array<unsigned char, 3> palette(int k) {
-  static const unsigned char c[10][3] = {{31, 119, 180}, {214, 39, 40},  {44, 160, 44},
-                                         {255, 127, 14}, {148, 103, 189}, {140, 86, 75},
-                                         {227, 119, 194}, {127, 127, 127}, {188, 189, 34},
-                                         {23, 190, 207}};
+  static const unsigned char c[10][3] = {
+      {31, 119, 180}, {214, 39, 40},   {44, 160, 44},   {255, 127, 14}, {148, 103, 189},
+      {140, 86, 75},  {227, 119, 194}, {127, 127, 127}, {188, 189, 34}, {23, 190, 207}};
   const auto& p = c[((k % 10) + 10) % 10];
   return {p[0], p[1], p[2]};
 }

@@ -1,5 +1,8 @@
 #include "field_reader.h"
 
+#include <fstream>
+#include <regex>
+#include <stdexcept>
 #include <vtkDataArray.h>
 #include <vtkFieldData.h>
 #include <vtkNew.h>
@@ -9,10 +12,6 @@
 #include <vtkRectilinearGrid.h>
 #include <vtkXMLPolyDataReader.h>
 #include <vtkXMLRectilinearGridReader.h>
-
-#include <fstream>
-#include <regex>
-#include <stdexcept>
 
 namespace wap::render {
 
@@ -43,9 +42,9 @@ double field_value(vtkFieldData* fd, const char* name) {
 std::vector<FieldEntry> list_fields(const fs::path& run) {
   const auto fields = pvd_entries(run / "fields.pvd");
   if (fields.empty())
-    throw std::runtime_error(run.string() +
-                             " has no fields (fields.pvd): run the case with "
-                             "simulation.fields_every > 0, or render while running (wap run --render)");
+    throw std::runtime_error(
+        run.string() + " has no fields (fields.pvd): run the case with "
+                       "simulation.fields_every > 0, or render while running (wap run --render)");
   const auto bodies = pvd_entries(run / "body.pvd");
   std::vector<FieldEntry> out;
   for (std::size_t k = 0; k < fields.size(); ++k) {

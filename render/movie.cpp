@@ -49,10 +49,10 @@ void encode_movie(const std::string& pattern, double fps, const std::filesystem:
 }
 
 MovieInfo probe_movie(const std::filesystem::path& movie) {
-  const std::string out = capture(
-      "ffprobe -v error -count_frames -select_streams v:0 -show_entries "
-      "stream=codec_name,nb_read_frames,width,height:format=duration -of default=nw=1 " +
-      quote(movie.string()) + " 2>/dev/null");
+  const std::string out =
+      capture("ffprobe -v error -count_frames -select_streams v:0 -show_entries "
+              "stream=codec_name,nb_read_frames,width,height:format=duration -of default=nw=1 " +
+              quote(movie.string()) + " 2>/dev/null");
   MovieInfo m;
   std::istringstream s(out);
   std::string line;

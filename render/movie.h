@@ -7,8 +7,8 @@ namespace wap::render {
 
 // frames: a printf pattern such as DIR/frame_%05d.png. Throws std::runtime_error (with
 // ffmpeg's exit status) on failure.
-void encode_movie(const std::string& frames_pattern, double fps,
-                  const std::filesystem::path& out, bool webm);
+void encode_movie(const std::string& frames_pattern, double fps, const std::filesystem::path& out,
+                  bool webm);
 
 struct MovieInfo {
   std::string codec;

@@ -6,9 +6,8 @@
 //    glxewInit, glXGetCurrentDisplay / glXQueryVersion / glXGetClientString) are exported
 //    from our binary (ENABLE_EXPORTS) and so win over libGLX's,
 //  - libOSMesa comes before VTK (and libGL) in the link, so GL 1.1 entry points resolve to it.
-#include <vtkSmartPointer.h>
-
 #include <vector>
+#include <vtkSmartPointer.h>
 
 class vtkGenericOpenGLRenderWindow;
 

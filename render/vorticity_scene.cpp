@@ -2,6 +2,9 @@
 
 #include "offscreen.h"
 
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
 #include <vtkActor.h>
 #include <vtkCamera.h>
 #include <vtkCellArray.h>
@@ -25,10 +28,6 @@
 #include <vtkTextProperty.h>
 #include <vtkUnsignedCharArray.h>
 #include <vtkWindowToImageFilter.h>
-
-#include <algorithm>
-#include <cmath>
-#include <stdexcept>
 
 namespace wap::render {
 
@@ -98,7 +97,7 @@ VorticityRenderer::VorticityRenderer(SceneOptions o)
   m.field_actor->GetProperty()->LightingOff();
   if (o.colorbar) {
     m.bar->SetLookupTable(m.lut);
-    m.bar->SetTitle("vorticity  omega_z C/U");  // VTK's built-in font has no Greek
+    m.bar->SetTitle("vorticity  omega_z C/U"); // VTK's built-in font has no Greek
     m.bar->SetNumberOfLabels(5);
     m.bar->SetOrientationToHorizontal();
     m.bar->SetPosition(0.60, 0.03);

@@ -10,8 +10,8 @@ namespace wap::render {
 
 // One instant of the flow, as the renderer needs it (no solver types).
 struct VorticityFrame {
-  std::vector<double> x, y;  // grid point coordinates, increasing (nx + 1, ny + 1)
-  std::vector<float> omega;  // at the points, x fastest
+  std::vector<double> x, y;                   // grid point coordinates, increasing (nx + 1, ny + 1)
+  std::vector<float> omega;                   // at the points, x fastest
   std::vector<std::array<double, 2>> outline; // body polygon, lab frame (may be empty)
   double t = 0.0;
   std::string title;               // first label line, e.g. the case name
@@ -20,7 +20,7 @@ struct VorticityFrame {
 
 struct SceneOptions {
   int width = 1280, height = 720;
-  double range = 20.0;                          // colormap [-range, range]
+  double range = 20.0;                              // colormap [-range, range]
   std::array<double, 4> view{-1.0, 4.0, -1.6, 1.6}; // x0, x1, y0, y1 shown
   // none: the view box as given; heave: its y centred on the body (the paper's frames
   // follow the heaving foil); both: x and y centred on the body.

@@ -2,12 +2,11 @@
 
 #include "chart.h"
 
-#include <nlohmann/json.hpp>
-
 #include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
 #include <stdexcept>
@@ -106,9 +105,9 @@ fs::path write_report(const fs::path& dir, const ReportOptions& o) {
   fs::create_directories(out);
   std::vector<Row> rows;
   for (const auto& r : summary)
-    rows.push_back({r.at("case"), r.at("sea_state"), r.at("forcing"), r.at("status"), num(r, "St_w"),
-                    num(r, "f_ratio"), num(r, "K"), num(r, "CT_mean"), num(r, "theta0"),
-                    num(r, "lambda_E"), static_cast<int>(num(r, "realization"))});
+    rows.push_back({r.at("case"), r.at("sea_state"), r.at("forcing"), r.at("status"),
+                    num(r, "St_w"), num(r, "f_ratio"), num(r, "K"), num(r, "CT_mean"),
+                    num(r, "theta0"), num(r, "lambda_E"), static_cast<int>(num(r, "realization"))});
   std::vector<std::string> sea_states;
   for (const Row& r : rows)
     if (std::find(sea_states.begin(), sea_states.end(), r.ss) == sea_states.end())
@@ -159,7 +158,8 @@ fs::path write_report(const fs::path& dir, const ReportOptions& o) {
     // The f_ratio closest to 6 (the paper's choice for SS1a) among the runs of that sea state.
     double best = NAN;
     for (const Row& r : rows)
-      if (r.ss == ss && r.forcing == "bimodal" && (std::isnan(best) || std::abs(r.f_ratio - 6) < std::abs(best - 6)))
+      if (r.ss == ss && r.forcing == "bimodal" &&
+          (std::isnan(best) || std::abs(r.f_ratio - 6) < std::abs(best - 6)))
         best = r.f_ratio;
     FigureSpec fh, ft;
     fh.title = ss + ", f_theta/f_eff = " + fmt(best) + ": heave";
@@ -185,7 +185,8 @@ fs::path write_report(const fs::path& dir, const ReportOptions& o) {
         sh.y.push_back(num(ts[k], "h"));
         st.x.push_back(num(ts[k], "t"));
         st.y.push_back(num(ts[k], "theta"));
-        csv << r.r << "," << ts[k].at("t") << "," << ts[k].at("h") << "," << ts[k].at("theta") << "\n";
+        csv << r.r << "," << ts[k].at("t") << "," << ts[k].at("h") << "," << ts[k].at("theta")
+            << "\n";
       }
       fh.series.push_back(sh);
       ft.series.push_back(st);
@@ -210,16 +211,19 @@ fs::path write_report(const fs::path& dir, const ReportOptions& o) {
     const std::string id = e.path().filename().string();
     fs::copy_file(e.path() / "snapshots.png", out / ("snapshots_" + id + ".png"),
                   fs::copy_options::overwrite_existing);
-    body << figure_html("vorticity_ss1a_rep (" + id + ")", "snapshots_" + id + ".png", "",
-                        "Vorticity omega_z C/U in [-20, 20] at six instants t1-t6 evenly spread over "
-                        "the run " + id + " (blue clockwise, red counter-clockwise).");
+    body << figure_html(
+        "vorticity_ss1a_rep (" + id + ")", "snapshots_" + id + ".png", "",
+        "Vorticity omega_z C/U in [-20, 20] at six instants t1-t6 evenly spread over "
+        "the run " +
+            id + " (blue clockwise, red counter-clockwise).");
     for (const char* m : {"movie.mp4", "movie.webm"})
       if (fs::exists(e.path() / m)) {
         const std::string name = "movie_" + id + fs::path(m).extension().string();
         fs::copy_file(e.path() / m, out / name, fs::copy_options::overwrite_existing);
         body << "<figure><video controls preload=\"metadata\" width=\"960\" src=\"" << name
              << "\"></video><figcaption><b>movie (" << id
-             << ").</b> Wake evolution and foil motion, omega_z in [-20, 20].</figcaption></figure>\n";
+             << ").</b> Wake evolution and foil motion, omega_z in [-20, "
+                "20].</figcaption></figure>\n";
       }
   }
 
@@ -254,17 +258,18 @@ fs::path write_report(const fs::path& dir, const ReportOptions& o) {
         s.y.push_back(m);
         s.lo.push_back(lo);
         s.hi.push_back(hi);
-        csv << ss << "," << fr << "," << m << "," << lo << "," << hi << "," << tm << "," << tlo << ","
-            << thi << "," << list.front()->St_w << "," << list.size() << "\n";
+        csv << ss << "," << fr << "," << m << "," << lo << "," << hi << "," << tm << "," << tlo
+            << "," << thi << "," << list.front()->St_w << "," << list.size() << "\n";
       }
       f.series.push_back(s);
     }
     render::render_figure(f, (out / "ct_vs_ftheta.png").string());
     write_text(out / "ct_vs_ftheta.csv", csv.str());
-    body << figure_html("ss1_spectrum_Ct / ss2_spectrum_Ct / ss3_spectrum_Ct (b)", "ct_vs_ftheta.png",
-                        "ct_vs_ftheta.csv",
-                        "Cycle-averaged C_T against f_theta/f_eff for each sea state: markers at the "
-                        "mean over the realizations run, bars spanning their min and max.");
+    body << figure_html(
+        "ss1_spectrum_Ct / ss2_spectrum_Ct / ss3_spectrum_Ct (b)", "ct_vs_ftheta.png",
+        "ct_vs_ftheta.csv",
+        "Cycle-averaged C_T against f_theta/f_eff for each sea state: markers at the "
+        "mean over the realizations run, bars spanning their min and max.");
   }
 
   // LEV-model curves (written by the study from solver/lev_model).
@@ -332,12 +337,12 @@ fs::path write_report(const fs::path& dir, const ReportOptions& o) {
     if (!uni.x.empty())
       f5.series.push_back(uni);
     render::render_figure(f5, (out / "unimodal_vs_bimodal.png").string());
-    body << figure_html("unimodal_vs_bimodal_f", "unimodal_vs_bimodal.png", "peaks.csv",
-                        uni.x.empty()
-                            ? "Peak C_T against St_w for bimodal forcing. This study ran no unimodal "
-                              "cases (add \"unimodal\" to study.forcings for the comparison)."
-                            : "Peak C_T against St_w, bimodal against unimodal (Bretschneider, same "
-                              "energy, peak at f_eff) forcing; bars span the realizations.");
+    body << figure_html(
+        "unimodal_vs_bimodal_f", "unimodal_vs_bimodal.png", "peaks.csv",
+        uni.x.empty() ? "Peak C_T against St_w for bimodal forcing. This study ran no unimodal "
+                        "cases (add \"unimodal\" to study.forcings for the comparison)."
+                      : "Peak C_T against St_w, bimodal against unimodal (Bretschneider, same "
+                        "energy, peak at f_eff) forcing; bars span the realizations.");
     FigureSpec f6;
     f6.title = "Peak thrust against St_w";
     f6.xlabel = "St_w";
@@ -356,10 +361,11 @@ fs::path write_report(const fs::path& dir, const ReportOptions& o) {
     f6.series.push_back(paper);
     render::render_figure(f6, (out / "stw_ct.png").string());
     write_text(out / "peaks.csv", csv.str());
-    body << figure_html("stw_ct", "stw_ct.png", "peaks.csv",
-                        "Peak C_T against St_w: this study (blue, bars over realizations), the LEV "
-                        "model in its appendix form and weighted by the relative-velocity factor, and "
-                        "the paper's peak values quoted in its text (0.04, 0.17, 0.44, 1.86).");
+    body << figure_html(
+        "stw_ct", "stw_ct.png", "peaks.csv",
+        "Peak C_T against St_w: this study (blue, bars over realizations), the LEV "
+        "model in its appendix form and weighted by the relative-velocity factor, and "
+        "the paper's peak values quoted in its text (0.04, 0.17, 0.44, 1.86).");
   }
 
   // 7. theta0 against St_w, a bar per f_theta/f_eff, and the LEV optimum.
@@ -399,10 +405,11 @@ fs::path write_report(const fs::path& dir, const ReportOptions& o) {
     }
     f.series.push_back(lev_series("theta0_opt", "LEV model theta0_opt", 9));
     render::render_figure(f, (out / "stw_pitch_angle.png").string());
-    body << figure_html("stw_pitch_angle", "stw_pitch_angle.png", "ct_vs_ftheta.csv",
-                        "Cycle-averaged pitch amplitude theta0 against St_w: per sea state (column) a "
-                        "marker per f_theta/f_eff (offset slightly for legibility) with bars over the "
-                        "realizations; the curve is the LEV model's theta0_opt = atan(pi St_w)/2.");
+    body << figure_html(
+        "stw_pitch_angle", "stw_pitch_angle.png", "ct_vs_ftheta.csv",
+        "Cycle-averaged pitch amplitude theta0 against St_w: per sea state (column) a "
+        "marker per f_theta/f_eff (offset slightly for legibility) with bars over the "
+        "realizations; the curve is the LEV model's theta0_opt = atan(pi St_w)/2.");
   }
 
   // 8. Design table.
@@ -415,7 +422,8 @@ fs::path write_report(const fs::path& dir, const ReportOptions& o) {
          "K* = K rho U^2 C^2 b / 2 for chord C = "
       << d.chord_m << " m, speed U = " << d.speed_m_s << " m/s, span b = " << d.span_m
       << " m and water density rho = " << d.density_kg_m3
-      << " kg/m^3 (options of <code>wap report</code>).</p><table><tr><th>sea state</th><th>St_w</th>"
+      << " kg/m^3 (options of <code>wap report</code>).</p><table><tr><th>sea "
+         "state</th><th>St_w</th>"
          "<th>f_theta/f_eff (opt)</th><th>peak mean C_T</th><th>K</th><th>K* (N m/rad)</th></tr>\n";
     for (const auto& ss : sea_states) {
       double best = -1e300, bf = NAN, bk = NAN, st = NAN;
@@ -432,7 +440,8 @@ fs::path write_report(const fs::path& dir, const ReportOptions& o) {
       }
       if (std::isnan(bf))
         continue;
-      const double kstar = bk * d.density_kg_m3 * d.speed_m_s * d.speed_m_s * d.chord_m * d.chord_m * d.span_m / 2;
+      const double kstar =
+          bk * d.density_kg_m3 * d.speed_m_s * d.speed_m_s * d.chord_m * d.chord_m * d.span_m / 2;
       t << "<tr><td>" << esc(ss) << "</td><td>" << fmt(st) << "</td><td>" << fmt(bf) << "</td><td>"
         << fmt(best) << "</td><td>" << fmt(bk, 4) << "</td><td>" << fmt(kstar, 4) << "</td></tr>\n";
       csv << ss << "," << st << "," << bf << "," << best << "," << bk << "," << kstar << "\n";
@@ -457,20 +466,24 @@ fs::path write_report(const fs::path& dir, const ReportOptions& o) {
       }
     auto g = [&](const char* k) { return m.contains(k) ? m[k].dump() : std::string("–"); };
     const std::string grid = m.contains("nx") ? g("nx") + " x " + g("ny") : "–";
-    const std::string it = m.contains("coupling") ? m["coupling"]["scheme"].get<std::string>() + " (" +
-                                                        fmt(m["coupling"]["mean_iterations"].get<double>()) + ")"
-                                                  : "–";
-    const std::string wall = m.contains("performance") ? fmt(m["performance"]["wall_s"].get<double>(), 4) : "–";
+    const std::string it = m.contains("coupling")
+                               ? m["coupling"]["scheme"].get<std::string>() + " (" +
+                                     fmt(m["coupling"]["mean_iterations"].get<double>()) + ")"
+                               : "–";
+    const std::string wall =
+        m.contains("performance") ? fmt(m["performance"]["wall_s"].get<double>(), 4) : "–";
     facts << "<tr><td>" << esc(r.id) << "</td><td>" << esc(r.status) << "</td><td>"
           << (m.contains("preset") ? m["preset"].get<std::string>() : "–") << "</td><td>" << grid
-          << "</td><td>" << g("dx") << "</td><td>" << (m.contains("dt") ? fmt(m["dt"].get<double>(), 3) : "–")
-          << "</td><td>" << g("steps") << "</td><td>" << it << "</td><td>" << g("n_cycles")
-          << "</td><td>" << fmt(r.CT) << "</td><td>" << fmt(r.theta0) << "</td><td>" << wall << "</td></tr>\n";
+          << "</td><td>" << g("dx") << "</td><td>"
+          << (m.contains("dt") ? fmt(m["dt"].get<double>(), 3) : "–") << "</td><td>" << g("steps")
+          << "</td><td>" << it << "</td><td>" << g("n_cycles") << "</td><td>" << fmt(r.CT)
+          << "</td><td>" << fmt(r.theta0) << "</td><td>" << wall << "</td></tr>\n";
     if (m.contains("warnings"))
       for (const auto& w : m["warnings"])
         warnings.push_back(r.id + ": " + w.get<std::string>());
   }
-  facts << "</table>\n<p>wap " << esc(o.version) << ". Each case's resolved recipe is runs/&lt;case&gt;/case.toml.</p>\n";
+  facts << "</table>\n<p>wap " << esc(o.version)
+        << ". Each case's resolved recipe is runs/&lt;case&gt;/case.toml.</p>\n";
   if (!warnings.empty()) {
     facts << "<h3>Warnings</h3><ul>\n";
     for (const auto& w : warnings)
@@ -481,7 +494,8 @@ fs::path write_report(const fs::path& dir, const ReportOptions& o) {
   std::ostringstream html;
   html << "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>wap report: "
        << esc(dir.filename().string()) << "</title>\n<style>"
-       << "body{font-family:Georgia,serif;max-width:1000px;margin:2em auto;color:#222;line-height:1.45}"
+       << "body{font-family:Georgia,serif;max-width:1000px;margin:2em "
+          "auto;color:#222;line-height:1.45}"
        << "figure{margin:1.5em 0}img,video{max-width:100%;border:1px solid #ddd}"
        << "figcaption{font-size:0.92em;color:#444}table{border-collapse:collapse;font-size:0.85em}"
        << "td,th{border:1px solid #ccc;padding:3px 6px;text-align:right}th{background:#f3f3f3}"
@@ -490,16 +504,21 @@ fs::path write_report(const fs::path& dir, const ReportOptions& o) {
        << sea_states.size()
        << " sea states). All quantities non-dimensional (C, U, C/U) unless stated. Figures are "
           "named by their label in the paper's source.</p>\n"
-       << body.str() << facts.str()
+       << body.str()
+       << facts.str()
        // A self-check, used by the browser test and harmless to readers: once everything has
        // loaded, the body says whether every image decoded and every video has a duration.
        << "<script>window.addEventListener('load',function(){var bad=[];"
-          "document.querySelectorAll('img').forEach(function(i){if(!(i.naturalWidth>0))bad.push(i.src)});"
+          "document.querySelectorAll('img').forEach(function(i){if(!(i.naturalWidth>0))bad.push(i."
+          "src)});"
           "var v=Array.from(document.querySelectorAll('video'));var left=v.length;"
-          "function done(){document.body.setAttribute('data-wap-check',(bad.length?'fail '+bad.join(' '):'ok')+"
+          "function done(){document.body.setAttribute('data-wap-check',(bad.length?'fail "
+          "'+bad.join(' '):'ok')+"
           "' images='+document.images.length+' videos='+v.length)}"
-          "if(!left)return done();v.forEach(function(e){function f(){if(!(e.duration>0))bad.push(e.src);if(--left==0)done()}"
-          "if(e.readyState>=1)f();else{e.addEventListener('loadedmetadata',f);e.addEventListener('error',f)}})});"
+          "if(!left)return done();v.forEach(function(e){function "
+          "f(){if(!(e.duration>0))bad.push(e.src);if(--left==0)done()}"
+          "if(e.readyState>=1)f();else{e.addEventListener('loadedmetadata',f);e.addEventListener('"
+          "error',f)}})});"
           "</script>\n"
        << "</body></html>\n";
   write_text(out / "index.html", html.str());

@@ -14,7 +14,7 @@ struct DesignScales {
 
 struct ReportOptions {
   DesignScales design;
-  std::string signals_case;  // sea state whose h, theta are plotted ("" = the first)
+  std::string signals_case; // sea state whose h, theta are plotted ("" = the first)
   std::string version = "0.1.0";
 };
 

@@ -13,7 +13,9 @@ Vec2 Pose::rotate(Vec2 v) const {
   const double c = std::cos(angle), s = std::sin(angle);
   return {c * v.x - s * v.y, s * v.x + c * v.y};
 }
-Vec2 Pose::to_lab(Vec2 b) const { return position + rotate(b); }
+Vec2 Pose::to_lab(Vec2 b) const {
+  return position + rotate(b);
+}
 Vec2 Pose::to_body(Vec2 lab) const {
   const Vec2 d = lab - position;
   const double c = std::cos(angle), s = std::sin(angle);

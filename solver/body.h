@@ -11,11 +11,21 @@ namespace wap {
 struct Vec2 {
   double x = 0.0, y = 0.0;
 };
-inline Vec2 operator+(Vec2 a, Vec2 b) { return {a.x + b.x, a.y + b.y}; }
-inline Vec2 operator-(Vec2 a, Vec2 b) { return {a.x - b.x, a.y - b.y}; }
-inline Vec2 operator*(double s, Vec2 a) { return {s * a.x, s * a.y}; }
-inline double dot(Vec2 a, Vec2 b) { return a.x * b.x + a.y * b.y; }
-inline double cross(Vec2 a, Vec2 b) { return a.x * b.y - a.y * b.x; }
+inline Vec2 operator+(Vec2 a, Vec2 b) {
+  return {a.x + b.x, a.y + b.y};
+}
+inline Vec2 operator-(Vec2 a, Vec2 b) {
+  return {a.x - b.x, a.y - b.y};
+}
+inline Vec2 operator*(double s, Vec2 a) {
+  return {s * a.x, s * a.y};
+}
+inline double dot(Vec2 a, Vec2 b) {
+  return a.x * b.x + a.y * b.y;
+}
+inline double cross(Vec2 a, Vec2 b) {
+  return a.x * b.y - a.y * b.x;
+}
 
 // Closest point on the surface to a query point, all in the body frame.
 struct SurfacePoint {
@@ -44,12 +54,12 @@ std::unique_ptr<Shape> make_ellipse(double a, double b, Vec2 centre);
 std::unique_ptr<Shape> make_polygon(std::vector<Vec2> vertices);
 
 struct Pose {
-  Vec2 position;        // pivot position in the lab frame
-  double angle = 0.0;   // rotation of the body frame, counter-clockwise
-  Vec2 velocity;        // pivot velocity
-  double omega = 0.0;   // angular velocity
-  Vec2 acceleration;    // pivot acceleration
-  double alpha = 0.0;   // angular acceleration
+  Vec2 position;      // pivot position in the lab frame
+  double angle = 0.0; // rotation of the body frame, counter-clockwise
+  Vec2 velocity;      // pivot velocity
+  double omega = 0.0; // angular velocity
+  Vec2 acceleration;  // pivot acceleration
+  double alpha = 0.0; // angular acceleration
 
   Vec2 to_body(Vec2 lab) const;
   Vec2 to_lab(Vec2 body) const;

@@ -13,8 +13,7 @@ CaseConfig parse_case(std::string_view text, const std::string& origin) {
     root = toml::parse(text, origin);
   } catch (const toml::parse_error& e) {
     throw InputError(origin + ":" + std::to_string(e.source().begin.line) + ":" +
-                     std::to_string(e.source().begin.column) + ": " +
-                     std::string(e.description()));
+                     std::to_string(e.source().begin.column) + ": " + std::string(e.description()));
   }
   TableReader top(&root, origin, "");
   CaseConfig c;

@@ -80,7 +80,9 @@ std::string TableReader::where(const std::string& key) const {
   return w.append(key);
 }
 
-bool TableReader::has(const std::string& key) const { return table_ && table_->contains(key); }
+bool TableReader::has(const std::string& key) const {
+  return table_ && table_->contains(key);
+}
 
 const toml::node* TableReader::get(const std::string& key) {
   known_.push_back(key);

@@ -2,11 +2,10 @@
 // Reads one TOML table of a case or study file with the checks every key gets: type, range,
 // and no unknown keys (the nearest valid key is suggested). Every error names file:line,
 // the full key and what is allowed, as an InputError.
-#include <toml++/toml.h>
-
 #include <limits>
 #include <set>
 #include <string>
+#include <toml++/toml.h>
 #include <vector>
 
 namespace wap {

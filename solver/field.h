@@ -8,7 +8,8 @@ namespace wap {
 class Field {
 public:
   Field() = default;
-  Field(int ni, int nj, int g = 2) : ni_(ni), nj_(nj), g_(g), stride_(ni + 2 * g),
+  Field(int ni, int nj, int g = 2)
+      : ni_(ni), nj_(nj), g_(g), stride_(ni + 2 * g),
         data_(static_cast<std::size_t>((ni + 2 * g) * (nj + 2 * g)), 0.0) {}
 
   double& operator()(int i, int j) { return data_[index(i, j)]; }

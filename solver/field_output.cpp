@@ -113,12 +113,14 @@ void write_snapshot(const fs::path& dir, int index, const FieldSnapshot& s) {
   const std::size_t n = s.outline.size();
   b << "<?xml version=\"1.0\"?>\n<VTKFile type=\"PolyData\" version=\"1.0\" "
        "byte_order=\"LittleEndian\">\n  <PolyData>\n    <FieldData>\n";
-  for (auto [nm, val] : {std::pair<const char*, double>{"TimeValue", s.t}, {"h", s.h},
-                         {"theta", s.theta}, {"CT", s.CT}})
+  for (auto [nm, val] : {std::pair<const char*, double>{"TimeValue", s.t},
+                         {"h", s.h},
+                         {"theta", s.theta},
+                         {"CT", s.CT}})
     b << "      <DataArray type=\"Float64\" Name=\"" << nm
       << "\" NumberOfTuples=\"1\" format=\"ascii\">" << number(val) << "</DataArray>\n";
-  b << "    </FieldData>\n    <Piece NumberOfPoints=\"" << n << "\" NumberOfPolys=\""
-    << (n ? 1 : 0) << "\">\n      <Points><DataArray type=\"Float64\" NumberOfComponents=\"3\" "
+  b << "    </FieldData>\n    <Piece NumberOfPoints=\"" << n << "\" NumberOfPolys=\"" << (n ? 1 : 0)
+    << "\">\n      <Points><DataArray type=\"Float64\" NumberOfComponents=\"3\" "
        "format=\"ascii\">\n";
   for (const Vec2& p : s.outline)
     b << number(p.x) << " " << number(p.y) << " 0\n";
@@ -126,8 +128,8 @@ void write_snapshot(const fs::path& dir, int index, const FieldSnapshot& s) {
        "Name=\"connectivity\" format=\"ascii\">";
   for (std::size_t k = 0; k < n; ++k)
     b << k << (k + 1 < n ? " " : "");
-  b << "</DataArray>\n        <DataArray type=\"Int64\" Name=\"offsets\" format=\"ascii\">"
-    << n << "</DataArray>\n      </Polys>\n    </Piece>\n  </PolyData>\n</VTKFile>\n";
+  b << "</DataArray>\n        <DataArray type=\"Int64\" Name=\"offsets\" format=\"ascii\">" << n
+    << "</DataArray>\n      </Polys>\n    </Piece>\n  </PolyData>\n</VTKFile>\n";
   write_file_atomic(dir / "body" / (std::string(name) + ".vtp"), b.str());
 }
 

@@ -20,10 +20,10 @@ struct CropBox {
 // One instant, as plain arrays (what the renderer and the writers need).
 struct FieldSnapshot {
   double t = 0.0;
-  std::vector<double> x, y;      // point coordinates of the (cropped) grid
-  std::vector<float> vorticity;  // at the points, x fastest
+  std::vector<double> x, y;         // point coordinates of the (cropped) grid
+  std::vector<float> vorticity;     // at the points, x fastest
   std::vector<float> u, v, p, mask; // at the cells
-  std::vector<Vec2> outline;     // body polygon in the lab frame
+  std::vector<Vec2> outline;        // body polygon in the lab frame
   double h = 0.0, theta = 0.0, CT = 0.0;
 };
 

@@ -7,7 +7,9 @@
 
 namespace wap {
 
-std::string to_string(Convection c) { return c == Convection::central ? "central" : "quick"; }
+std::string to_string(Convection c) {
+  return c == Convection::central ? "central" : "quick";
+}
 
 namespace {
 using Clock = std::chrono::steady_clock;
@@ -179,8 +181,10 @@ void FlowSolver::momentum_rhs(Field& Hu, Field& Hv) const {
       const double conv = (ue_t * ue - uw_t * uw) / dxu + (vn * un - vs * us) / dyu;
       const double diff =
           nu * ((u(i + 1, j) - u(i, j)) / WX(i) - (u(i, j) - u(i - 1, j)) / WX(i - 1)) / dxu +
-          nu * ((u(i, j + 1) - u(i, j)) / (YC(j + 1) - YC(j)) -
-                (u(i, j) - u(i, j - 1)) / (YC(j) - YC(j - 1))) / dyu;
+          nu *
+              ((u(i, j + 1) - u(i, j)) / (YC(j + 1) - YC(j)) -
+               (u(i, j) - u(i, j - 1)) / (YC(j) - YC(j - 1))) /
+              dyu;
       Hu(i, j) = diff - conv;
     }
   }
@@ -202,8 +206,10 @@ void FlowSolver::momentum_rhs(Field& Hu, Field& Hv) const {
       const double vs = q ? quick(vs_t, v(i, j - 2), v(i, j - 1), v(i, j), v(i, j + 1)) : vs_t;
       const double conv = (ue * ve - uw * vw) / dxv + (vn_t * vn - vs_t * vs) / dyv;
       const double diff =
-          nu * ((v(i + 1, j) - v(i, j)) / (XC(i + 1) - XC(i)) -
-                (v(i, j) - v(i - 1, j)) / (XC(i) - XC(i - 1))) / dxv +
+          nu *
+              ((v(i + 1, j) - v(i, j)) / (XC(i + 1) - XC(i)) -
+               (v(i, j) - v(i - 1, j)) / (XC(i) - XC(i - 1))) /
+              dxv +
           nu * ((v(i, j + 1) - v(i, j)) / WY(j) - (v(i, j) - v(i, j - 1)) / WY(j - 1)) / dyv;
       Hv(i, j) = diff - conv;
     }
@@ -313,8 +319,8 @@ StepStats FlowSolver::step(const Pose& pose) {
       const double uc = 0.5 * (u_(i, j) + u_(i + 1, j)), vc = 0.5 * (v_(i, j) + v_(i, j + 1));
       const double c = (std::abs(uc) / WX(i) + std::abs(vc) / WY(j)) * dt;
       cfl = std::max(cfl, std::isfinite(c) ? c : 1e300);
-      div = std::max(div, std::abs((u_(i + 1, j) - u_(i, j)) / WX(i) +
-                                   (v_(i, j + 1) - v_(i, j)) / WY(j)));
+      div = std::max(
+          div, std::abs((u_(i + 1, j) - u_(i, j)) / WX(i) + (v_(i, j + 1) - v_(i, j)) / WY(j)));
     }
   st.cfl = cfl;
   st.max_divergence = div;
@@ -380,8 +386,8 @@ void FlowSolver::load(const std::vector<double>& in) {
   have_old_ = in[2] != 0.0;
   std::size_t k = 3;
   for (Field* f : {&u_, &v_, &p_, &Hu_old_, &Hv_old_}) {
-    std::copy(in.begin() + static_cast<long>(k), in.begin() + static_cast<long>(k + f->data().size()),
-              f->data().begin());
+    std::copy(in.begin() + static_cast<long>(k),
+              in.begin() + static_cast<long>(k + f->data().size()), f->data().begin());
     k += f->data().size();
   }
 }

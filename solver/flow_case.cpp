@@ -52,7 +52,8 @@ FlowCase read_flow_case(TableReader& root) {
       throw InputError(g.where("box_x_min") + ": the refined box must lie inside the domain");
     if (!(c.y_min <= c.box_y_min && c.box_y_min < c.box_y_max && c.box_y_max <= c.y_max))
       throw InputError(g.where("box_y_min") + ": the refined box must lie inside the domain");
-    const double cells = ((c.box_x_max - c.box_x_min) / c.dx) * ((c.box_y_max - c.box_y_min) / c.dx);
+    const double cells =
+        ((c.box_x_max - c.box_x_min) / c.dx) * ((c.box_y_max - c.box_y_min) / c.dx);
     // About 40 doubles per cell (fields, AB2 history, the Cholesky factor).
     if (cells > 5e7)
       throw InputError(g.where("dx") + ": the refined box alone needs " +
@@ -136,12 +137,18 @@ void write_flow_case(const FlowCase& c, toml::table& root) {
                                             {"thickness", c.thickness},
                                             {"pivot", c.pivot},
                                             {"polygon_file", c.polygon_file}});
-  root.insert_or_assign("motion", toml::table{{"kind", c.motion},      {"x0", c.x0},
-                                              {"y0", c.y0},            {"angle0", c.angle0},
-                                              {"vx", c.vx},            {"vy", c.vy},
-                                              {"x_amp", c.x_amp},      {"x_freq", c.x_freq},
-                                              {"x_phase", c.x_phase},  {"y_amp", c.y_amp},
-                                              {"y_freq", c.y_freq},    {"y_phase", c.y_phase},
+  root.insert_or_assign("motion", toml::table{{"kind", c.motion},
+                                              {"x0", c.x0},
+                                              {"y0", c.y0},
+                                              {"angle0", c.angle0},
+                                              {"vx", c.vx},
+                                              {"vy", c.vy},
+                                              {"x_amp", c.x_amp},
+                                              {"x_freq", c.x_freq},
+                                              {"x_phase", c.x_phase},
+                                              {"y_amp", c.y_amp},
+                                              {"y_freq", c.y_freq},
+                                              {"y_phase", c.y_phase},
                                               {"angle_amp", c.angle_amp},
                                               {"angle_freq", c.angle_freq},
                                               {"angle_phase", c.angle_phase}});

@@ -13,8 +13,8 @@ namespace wap {
 
 struct FlowCase {
   // [flow]
-  double re = 100.0;  // Reynolds number U L / nu (used when nu = 0)
-  double nu = 0.0;    // kinematic viscosity; > 0 overrides re
+  double re = 100.0; // Reynolds number U L / nu (used when nu = 0)
+  double nu = 0.0;   // kinematic viscosity; > 0 overrides re
   double u_inf = 1.0, v_inf = 0.0;
   std::string convection = "central";
   // Initial transverse velocity bump (amplitude) 2 units downstream of the origin, to break
@@ -27,10 +27,10 @@ struct FlowCase {
   double box_x_min = -1, box_x_max = 3, box_y_min = -1, box_y_max = 1;
   double dx = 0.05, stretch = 1.05;
   // [body]
-  std::string shape = "circle"; // circle | ellipse | polygon | none
-  double diameter = 1.0;        // circle
+  std::string shape = "circle";                      // circle | ellipse | polygon | none
+  double diameter = 1.0;                             // circle
   double chord = 1.0, thickness = 0.08, pivot = 0.1; // ellipse: pivot from the leading edge
-  std::string polygon_file;     // polygon: "x y" per line, body frame
+  std::string polygon_file;                          // polygon: "x y" per line, body frame
   // [motion]
   std::string motion = "fixed"; // fixed | harmonic | translate
   double x0 = 0, y0 = 0, angle0 = 0;
@@ -43,7 +43,7 @@ struct FlowCase {
   // [output]
   int every = 1;
   double reference_length = 1.0, reference_velocity = 0.0; // 0: |free stream| (or 1)
-  double average_from = 0.0; // metrics.json averages over t >= this
+  double average_from = 0.0;                               // metrics.json averages over t >= this
 
   double viscosity() const { return nu > 0 ? nu : std::hypot(u_inf, v_inf) * 1.0 / re; }
 };

@@ -10,8 +10,8 @@
 namespace wap {
 
 struct Forces {
-  Vec2 force;         // on the body, lab frame (density 1)
-  double moment = 0;  // about the reference point, counter-clockwise positive
+  Vec2 force;        // on the body, lab frame (density 1)
+  double moment = 0; // about the reference point, counter-clockwise positive
   Vec2 pressure_force, viscous_force;
 };
 

@@ -2,12 +2,11 @@
 
 #include "error.h"
 
-#include <unistd.h>
-
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <string>
+#include <unistd.h>
 
 namespace wap {
 
@@ -73,7 +72,9 @@ int Axis::cell_of(double x) const {
   return std::clamp(i, 0, n() - 1);
 }
 
-double Axis::min_width() const { return *std::min_element(w.begin(), w.end()); }
+double Axis::min_width() const {
+  return *std::min_element(w.begin(), w.end());
+}
 
 double Axis::max_ratio() const {
   double r = 1.0;

@@ -41,7 +41,9 @@ void ImmersedBoundary::apply(Field& f, const Lattice& lat, int comp, const Pose&
     return;
   const int bw = ib - ia, bh = jb - ja;
   solid_.assign(static_cast<std::size_t>(bw) * bh, 0);
-  auto S = [&](int i, int j) -> char& { return solid_[(i - ia) + static_cast<std::size_t>(j - ja) * bw]; };
+  auto S = [&](int i, int j) -> char& {
+    return solid_[(i - ia) + static_cast<std::size_t>(j - ja) * bw];
+  };
   for (int j = ja; j < jb; ++j)
     for (int i = ia; i < ib; ++i) {
       const Vec2 p{lat.x[i], lat.y[j]};
@@ -52,19 +54,19 @@ void ImmersedBoundary::apply(Field& f, const Lattice& lat, int comp, const Pose&
         ++n_solid_;
       }
     }
-  auto solid_at = [&](int i, int j) {
-    return i >= ia && i < ib && j >= ja && j < jb && S(i, j);
-  };
+  auto solid_at = [&](int i, int j) { return i >= ia && i < ib && j >= ja && j < jb && S(i, j); };
   for (int j = ja; j < jb; ++j)
     for (int i = ia; i < ib; ++i) {
-      if (S(i, j) || !(solid_at(i - 1, j) || solid_at(i + 1, j) || solid_at(i, j - 1) ||
-                       solid_at(i, j + 1)))
+      if (S(i, j) ||
+          !(solid_at(i - 1, j) || solid_at(i + 1, j) || solid_at(i, j - 1) || solid_at(i, j + 1)))
         continue;
       const Vec2 p{lat.x[i], lat.y[j]};
       const SurfacePoint sp = shape_.closest(pose.to_body(p));
       const Vec2 n = pose.rotate(sp.normal);
-      const double hx = lat.x[std::min(i + 1, static_cast<int>(lat.x.size()) - 1)] - lat.x[std::max(i - 1, 0)];
-      const double hy = lat.y[std::min(j + 1, static_cast<int>(lat.y.size()) - 1)] - lat.y[std::max(j - 1, 0)];
+      const double hx =
+          lat.x[std::min(i + 1, static_cast<int>(lat.x.size()) - 1)] - lat.x[std::max(i - 1, 0)];
+      const double hy =
+          lat.y[std::min(j + 1, static_cast<int>(lat.y.size()) - 1)] - lat.y[std::max(j - 1, 0)];
       const double h = 0.5 * std::max(hx, hy);
       const double d = std::max(sp.distance, 0.0);
       const Vec2 probe = p + h * n;

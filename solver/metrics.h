@@ -10,10 +10,10 @@ namespace wap {
 struct CycleMetrics {
   double t_start = 0.0; // first cycle begins here (= the transient length)
   double period = 0.0;
-  std::vector<double> CT_mean;  // per cycle
-  std::vector<double> theta0;   // per cycle
-  double CT_mean_all = 0.0;     // mean over the cycles
-  double theta0_all = 0.0;      // mean over the cycles (the paper's theta0)
+  std::vector<double> CT_mean; // per cycle
+  std::vector<double> theta0;  // per cycle
+  double CT_mean_all = 0.0;    // mean over the cycles
+  double theta0_all = 0.0;     // mean over the cycles (the paper's theta0)
   int n_cycles() const { return static_cast<int>(CT_mean.size()); }
 };
 

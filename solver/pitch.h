@@ -3,7 +3,8 @@
 // optionally with a hard angle limiter |theta| <= theta_max (Raut et al. 2025).
 // Integrated by the Newmark average-acceleration rule (trapezoidal, second order,
 // unconditionally stable for the spring):
-//   theta1 = theta0 + dt omega0 + dt^2/4 (alpha0 + alpha1),  omega1 = omega0 + dt/2 (alpha0 + alpha1)
+//   theta1 = theta0 + dt omega0 + dt^2/4 (alpha0 + alpha1),  omega1 = omega0 + dt/2 (alpha0 +
+//   alpha1)
 // with alpha1 = (C_M1 - c omega1 - K theta1) / I solved in closed form for a given C_M1.
 namespace wap {
 

@@ -2,7 +2,6 @@
 
 #include <Eigen/CholmodSupport>
 #include <Eigen/Sparse>
-
 #include <chrono>
 #include <stdexcept>
 

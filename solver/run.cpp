@@ -3,13 +3,12 @@
 #include "atomic_file.h"
 #include "error.h"
 #include "forces.h"
-
-#include <nlohmann/json.hpp>
 #include "threads.h"
 
 #include <chrono>
 #include <cmath>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <sstream>
 
 namespace wap {
@@ -36,13 +35,15 @@ int run_prescribed(const CaseConfig& c, const std::filesystem::path& out,
                    const std::function<void(const RunProgress&)>& progress) {
   namespace fs = std::filesystem;
   if (!c.flow)
-    throw InputError("the case '" + c.name +
-                     "' has no flow tables ([flow], [domain], [grid], [body], ...): nothing to run");
+    throw InputError(
+        "the case '" + c.name +
+        "' has no flow tables ([flow], [domain], [grid], [body], ...): nothing to run");
   const FlowCase& fc = *c.flow;
   std::error_code ec;
   fs::create_directories(out, ec);
   if (ec)
-    throw std::runtime_error("cannot create the run directory " + out.string() + ": " + ec.message());
+    throw std::runtime_error("cannot create the run directory " + out.string() + ": " +
+                             ec.message());
   fs::remove(out / "metrics.json", ec);
   {
     std::ostringstream s;
@@ -60,8 +61,9 @@ int run_prescribed(const CaseConfig& c, const std::filesystem::path& out,
   const double u_scale = fc.u_max > 0 ? fc.u_max : 1.5 * std::max(std::hypot(U.x, U.y), 1.0);
   params.dt = fc.dt > 0 ? fc.dt : stable_dt(grid, params.nu, u_scale, fc.cfl);
   params.max_cfl = fc.max_cfl;
-  const double U_ref = fc.reference_velocity > 0 ? fc.reference_velocity
-                                                 : (std::hypot(U.x, U.y) > 0 ? std::hypot(U.x, U.y) : 1.0);
+  const double U_ref = fc.reference_velocity > 0
+                           ? fc.reference_velocity
+                           : (std::hypot(U.x, U.y) > 0 ? std::hypot(U.x, U.y) : 1.0);
   const double q = 0.5 * U_ref * U_ref * fc.reference_length;
   std::ofstream log(out / "log.txt");
   log << "case " << c.name << ": grid " << grid.nx() << " x " << grid.ny() << " = " << grid.cells()
@@ -123,9 +125,9 @@ int run_prescribed(const CaseConfig& c, const std::filesystem::path& out,
   }
   ts.flush();
   if (!ts)
-    throw std::runtime_error("cannot write " + (out / "timeseries.csv").string() +
-                             " (disk full?)");
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
+    throw std::runtime_error("cannot write " + (out / "timeseries.csv").string() + " (disk full?)");
+  const double wall =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
   nlohmann::json m;
   m["status"] = status;
   if (!message.empty())
@@ -143,7 +145,8 @@ int run_prescribed(const CaseConfig& c, const std::filesystem::path& out,
   m["max_cfl"] = max_cfl;
   m["threads"] = thread_count();
   m["wall_s"] = wall;
-  m["ns_per_cell_step"] = solver.steps() > 0 ? 1e9 * wall / (double(solver.steps()) * grid.cells()) : 0;
+  m["ns_per_cell_step"] =
+      solver.steps() > 0 ? 1e9 * wall / (double(solver.steps()) * grid.cells()) : 0;
   m["average_from"] = fc.average_from;
   if (!cd.empty()) {
     double mcd = 0, mcl = 0, lo = cl[0], hi = cl[0];

@@ -17,8 +17,7 @@ BinEnergy parse_bin_energy(const std::string& name, const std::string& where) {
     return BinEnergy::integrated;
   if (name == "point")
     return BinEnergy::point;
-  throw InputError(where + ": unknown bin energy rule '" + name +
-                   "' (allowed: integrated, point)");
+  throw InputError(where + ": unknown bin energy rule '" + name + "' (allowed: integrated, point)");
 }
 
 double LineSpectrum::variance() const {
@@ -124,10 +123,9 @@ LineSpectrum SeaState::discretise(const Discretisation& d) const {
 
 SeaState bimodal_sea_state(double hs_swell, double hs_wind, double fp_swell, double fp_wind,
                            double gamma_swell, double gamma_wind) {
-  return SeaState({SpectralComponent("swell", SpectrumShape::jonswap, hs_swell, fp_swell,
-                                     gamma_swell),
-                   SpectralComponent("wind", SpectrumShape::jonswap, hs_wind, fp_wind,
-                                     gamma_wind)});
+  return SeaState(
+      {SpectralComponent("swell", SpectrumShape::jonswap, hs_swell, fp_swell, gamma_swell),
+       SpectralComponent("wind", SpectrumShape::jonswap, hs_wind, fp_wind, gamma_wind)});
 }
 
 LineSpectrum sinusoid_same_energy(double f, double E) {

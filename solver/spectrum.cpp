@@ -60,15 +60,19 @@ double SpectralComponent::shape_moment0() const {
   // Below 0.1 fp it is < exp(-12500); above 40 fp gamma's factor is 1 and
   // exp(-1.25 (fp/f)^4) = 1 - O(1e-6), so the tail is f^-4 / 4 to that accuracy.
   const double u_lo = std::log(0.1), u_hi = std::log(40.0);
-  const double body = simpson([&](double u) {
-    const double f = fp_ * std::exp(u);
-    return unit_shape(f) * f;
-  }, u_lo, u_hi, 20000);
+  const double body = simpson(
+      [&](double u) {
+        const double f = fp_ * std::exp(u);
+        return unit_shape(f) * f;
+      },
+      u_lo, u_hi, 20000);
   const double f_hi = 40.0 * fp_;
   return body + std::pow(f_hi, -4.0) / 4.0;
 }
 
-double SpectralComponent::density(double f) const { return scale_ * unit_shape(f); }
+double SpectralComponent::density(double f) const {
+  return scale_ * unit_shape(f);
+}
 
 double SpectralComponent::energy_between(double f_lo, double f_hi) const {
   if (f_hi <= f_lo)

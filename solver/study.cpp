@@ -3,11 +3,10 @@
 #include "atomic_file.h"
 #include "error.h"
 
-#include <nlohmann/json.hpp>
-
 #include <cmath>
 #include <fstream>
 #include <iomanip>
+#include <nlohmann/json.hpp>
 #include <sstream>
 
 namespace wap {
@@ -66,8 +65,7 @@ StudyConfig parse_study(std::string_view text, const std::string& origin) {
     root = toml::parse(text, origin);
   } catch (const toml::parse_error& e) {
     throw InputError(origin + ":" + std::to_string(e.source().begin.line) + ":" +
-                     std::to_string(e.source().begin.column) + ": " +
-                     std::string(e.description()));
+                     std::to_string(e.source().begin.column) + ": " + std::string(e.description()));
   }
   StudyConfig s;
   TableReader top(&root, origin, "");
@@ -84,14 +82,16 @@ StudyConfig parse_study(std::string_view text, const std::string& origin) {
     study.mark_known(k);
   for (const auto& f : s.forcings)
     if (f != "bimodal" && f != "sinusoid" && f != "unimodal")
-      throw InputError(where + ".forcings: '" + f + "' is not allowed (bimodal, sinusoid, unimodal)");
+      throw InputError(where + ".forcings: '" + f +
+                       "' is not allowed (bimodal, sinusoid, unimodal)");
   // The shared run settings, checked as in a case file.
   WapConfig& w = s.run;
   w.preset = study.text("preset", w.preset, {"coarse", "medium", "paper"});
   w.re = study.number("re", w.re, {1.0, 1e7});
   w.dx = study.number("dx", w.dx, {0.0, 0.5});
   w.transient_periods = study.number("transient_periods", w.transient_periods, {0.0, 1000.0});
-  w.averaging_periods = static_cast<int>(study.integer("averaging_periods", w.averaging_periods, 1, 1000));
+  w.averaging_periods =
+      static_cast<int>(study.integer("averaging_periods", w.averaging_periods, 1, 1000));
   w.t_end = study.number("t_end", w.t_end, {0.0, 1e7});
   w.fields_every = study.number("fields_every", w.fields_every, {0.0, 1e6});
   w.scheme = study.text("coupling", w.scheme, {"explicit", "iterative"});
@@ -211,8 +211,8 @@ int write_summary(const fs::path& dir, const std::vector<StudyCase>& cases,
         ch = ';';
     s << c.id << "," << c.sea_state << "," << c.forcing << "," << num("lambda_E") << ","
       << num("St_w") << "," << num("f_eff") << "," << c.f_ratio << "," << num("K") << ","
-      << c.realization << "," << num("CT_mean") << "," << num("theta0") << ","
-      << num("n_cycles") << "," << status << "," << reason << "\n";
+      << c.realization << "," << num("CT_mean") << "," << num("theta0") << "," << num("n_cycles")
+      << "," << status << "," << reason << "\n";
   }
   write_file_atomic(dir / "summary.csv", s.str());
   return finished;

@@ -15,7 +15,7 @@ struct StudyConfig {
   std::vector<int> realizations{1};
   std::vector<std::string> forcings{"bimodal"}; // bimodal | sinusoid (same St_w) | unimodal
   std::vector<std::pair<std::string, WaveConfig>> sea_states;
-  WapConfig run; // preset, periods, ... shared by every case
+  WapConfig run;           // preset, periods, ... shared by every case
   std::string render_case; // id of a case to render into a movie ("" = none)
 };
 

@@ -36,9 +36,11 @@ WapConfig read_wap_config(TableReader& root) {
     c.convection = s.text("convection", c.convection, {"", "central", "quick"});
     c.cfl = s.number("cfl", c.cfl, {1e-3, 1.0});
     c.transient_periods = s.number("transient_periods", c.transient_periods, {0.0, 1000.0});
-    c.averaging_periods = static_cast<int>(s.integer("averaging_periods", c.averaging_periods, 1, 1000));
+    c.averaging_periods =
+        static_cast<int>(s.integer("averaging_periods", c.averaging_periods, 1, 1000));
     c.ramp_time = s.number("ramp_time", c.ramp_time, {0.0, 1e4});
-    c.checkpoint_every = static_cast<int>(s.integer("checkpoint_every", c.checkpoint_every, 1, 100000000));
+    c.checkpoint_every =
+        static_cast<int>(s.integer("checkpoint_every", c.checkpoint_every, 1, 100000000));
     c.output_every = static_cast<int>(s.integer("output_every", c.output_every, 1, 1000000));
     c.t_end = s.number("t_end", c.t_end, {0.0, 1e7});
     c.fields_every = s.number("fields_every", c.fields_every, {0.0, 1e6});
@@ -97,7 +99,8 @@ WapSetup make_wap_setup(const WaveConfig& waves, const WapConfig& w) {
   wc.ramp_time = w.ramp_time;
   WapSetup s{make_wave_forcing(wc), 0, 0, 0, 0, 0, 0, {}};
   if (s.forcing.f_eff <= 0.0 && w.K <= 0.0)
-    throw InputError("pitch.K must be given (> 0) when there is no heave (sea_state.forcing = 'none')");
+    throw InputError(
+        "pitch.K must be given (> 0) when there is no heave (sea_state.forcing = 'none')");
   s.f_theta = w.f_ratio * s.forcing.f_eff;
   s.K = w.K > 0 ? w.K : w.inertia * std::pow(2 * std::numbers::pi * s.f_theta, 2);
   if (w.K > 0)

@@ -13,13 +13,13 @@ namespace wap {
 
 struct WapConfig {
   // [pitch]
-  double f_ratio = 5.0;   // f_theta / f_eff; K = I (2 pi f_ratio f_eff)^2
-  double K = 0.0;         // > 0: the stiffness directly (f_ratio then ignored)
-  double inertia = 0.28;  // I
-  double pivot = 0.1;     // X_e, from the leading edge, in chords
+  double f_ratio = 5.0;  // f_theta / f_eff; K = I (2 pi f_ratio f_eff)^2
+  double K = 0.0;        // > 0: the stiffness directly (f_ratio then ignored)
+  double inertia = 0.28; // I
+  double pivot = 0.1;    // X_e, from the leading edge, in chords
   double thickness = 0.08;
   double damping = 0.0;
-  double theta_max = 0.0; // rad; 0 = no limiter
+  double theta_max = 0.0;     // rad; 0 = no limiter
   double initial_angle = 0.0; // rad at t = 0 (the paper starts from 0)
   // [coupling]
   std::string scheme = "iterative"; // explicit | iterative
@@ -28,8 +28,8 @@ struct WapConfig {
   // [simulation]
   std::string preset = "coarse"; // coarse | medium | paper
   double re = 1e4;
-  double dx = 0.0;               // > 0 overrides the preset's spacing
-  std::string convection;        // empty: the preset's
+  double dx = 0.0;        // > 0 overrides the preset's spacing
+  std::string convection; // empty: the preset's
   double cfl = 0.3;
   double transient_periods = 1.0;
   int averaging_periods = 1;
@@ -55,7 +55,7 @@ PresetGrid preset_grid(const std::string& preset);
 struct WapSetup {
   WaveForcing forcing;
   double f_theta = 0.0, K = 0.0;
-  double period = 0.0;   // averaging period (37.5 for the paper's discretisation)
+  double period = 0.0; // averaging period (37.5 for the paper's discretisation)
   double t_end = 0.0;
   double h_max = 0.0, hdot_max = 0.0;
   FlowCase flow; // the generated grid/body/time description (for the run directory)

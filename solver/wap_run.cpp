@@ -6,14 +6,13 @@
 #include "lev_model.h"
 #include "metrics.h"
 #include "pitch.h"
-
-#include <nlohmann/json.hpp>
 #include "threads.h"
 
 #include <chrono>
 #include <cmath>
 #include <cstring>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <sstream>
 
 namespace wap {
@@ -33,7 +32,9 @@ struct RunState {
   long long field_index = 0; // outputs written so far; the next is due at index * interval
 };
 
-void put(std::string& b, const void* p, std::size_t n) { b.append(static_cast<const char*>(p), n); }
+void put(std::string& b, const void* p, std::size_t n) {
+  b.append(static_cast<const char*>(p), n);
+}
 
 void write_checkpoint(const fs::path& dir, const RunState& r, const FlowSolver& flow,
                       std::vector<double>& scratch) {
@@ -41,10 +42,17 @@ void write_checkpoint(const fs::path& dir, const RunState& r, const FlowSolver& 
   std::string b;
   b.reserve(64 + scratch.size() * 8);
   put(b, kMagic, 8);
-  const double head[] = {static_cast<double>(r.step), r.pitch.theta, r.pitch.omega, r.pitch.alpha,
-                         r.CM, static_cast<double>(r.ts_bytes), r.max_cfl,
-                         static_cast<double>(r.iterations), static_cast<double>(r.max_iterations),
-                         static_cast<double>(r.unconverged), static_cast<double>(r.field_index)};
+  const double head[] = {static_cast<double>(r.step),
+                         r.pitch.theta,
+                         r.pitch.omega,
+                         r.pitch.alpha,
+                         r.CM,
+                         static_cast<double>(r.ts_bytes),
+                         r.max_cfl,
+                         static_cast<double>(r.iterations),
+                         static_cast<double>(r.max_iterations),
+                         static_cast<double>(r.unconverged),
+                         static_cast<double>(r.field_index)};
   put(b, head, sizeof head);
   const std::uint64_t n = scratch.size();
   put(b, &n, sizeof n);
@@ -164,10 +172,10 @@ int run_wap(const CaseConfig& c, const fs::path& out, const RunControl& control)
     r.ts_bytes = static_cast<long long>(fs::file_size(ts_path));
   }
   log << "case " << c.name << ": preset " << w.preset << ", grid " << grid.nx() << " x "
-      << grid.ny() << " = " << grid.cells() << " cells, dx " << s.flow.dx << ", dt " << dt
-      << ", " << total << " steps, convection " << s.flow.convection << ", coupling "
-      << w.scheme << ", St_w " << s.forcing.St_w << ", f_eff " << s.forcing.f_eff << ", K " << s.K
-      << ", " << thread_count() << " thread(s)\n";
+      << grid.ny() << " = " << grid.cells() << " cells, dx " << s.flow.dx << ", dt " << dt << ", "
+      << total << " steps, convection " << s.flow.convection << ", coupling " << w.scheme
+      << ", St_w " << s.forcing.St_w << ", f_eff " << s.forcing.f_eff << ", K " << s.K << ", "
+      << thread_count() << " thread(s)\n";
   std::ofstream ts(ts_path, std::ios::app);
   ts.precision(12);
   const PitchParams pp{w.inertia, s.K, w.damping, w.theta_max};
@@ -314,7 +322,8 @@ int run_wap(const CaseConfig& c, const fs::path& out, const RunControl& control)
   ts.close();
   if (!ts)
     throw std::runtime_error("cannot write " + ts_path.string() + " (disk full?)");
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  const double wall =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
 
   std::vector<double> t, ct, th, cl;
   read_series(ts_path, t, ct, th, cl);
@@ -376,10 +385,10 @@ int run_wap(const CaseConfig& c, const fs::path& out, const RunControl& control)
   if (r.unconverged > 0)
     warnings.push_back("coupling not converged in " + std::to_string(r.unconverged) + " steps");
   m["warnings"] = warnings;
-  m["performance"] = {{"wall_s", wall},
-                      {"threads", thread_count()},
-                      {"ns_per_cell_step",
-                       r.step > 0 ? 1e9 * wall / (double(r.iterations) * grid.cells()) : 0.0}};
+  m["performance"] = {
+      {"wall_s", wall},
+      {"threads", thread_count()},
+      {"ns_per_cell_step", r.step > 0 ? 1e9 * wall / (double(r.iterations) * grid.cells()) : 0.0}};
   write_file_atomic(out / "metrics.json", m.dump(2) + "\n");
   log << status << " at step " << r.step << " (" << wall << " s this session)\n";
   return status == "finished" ? 0 : 3;

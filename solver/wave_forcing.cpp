@@ -72,8 +72,13 @@ WaveForcing make_wave_forcing(const WaveConfig& c) {
   }
   LineSpectrum lines = sea->discretise(disc);
   if (c.forcing == "none") { // no heave: a foil in a steady stream (checks, free pitching)
-    WaveForcing none{sea, LineSpectrum{{}, {}, 1.0 / c.df}, HeaveSignal({{}, {}, 1.0 / c.df}, {}),
-                     0.0, std::nullopt, 0.0, 0.0};
+    WaveForcing none{sea,
+                     LineSpectrum{{}, {}, 1.0 / c.df},
+                     HeaveSignal({{}, {}, 1.0 / c.df}, {}),
+                     0.0,
+                     std::nullopt,
+                     0.0,
+                     0.0};
     return none;
   }
   if (c.forcing == "sinusoid") {
@@ -85,8 +90,13 @@ WaveForcing make_wave_forcing(const WaveConfig& c) {
   std::vector<double> phases = c.forcing == "sinusoid"
                                    ? std::vector<double>{-0.5 * std::numbers::pi}
                                    : random_phases(lines.size(), c.seed, c.realization);
-  WaveForcing out{sea, lines, HeaveSignal(lines, std::move(phases), c.ramp_time),
-                  sea->E_total(), sea->lambda_E(), sea->f_eff(), strouhal_w(lines)};
+  WaveForcing out{sea,
+                  lines,
+                  HeaveSignal(lines, std::move(phases), c.ramp_time),
+                  sea->E_total(),
+                  sea->lambda_E(),
+                  sea->f_eff(),
+                  strouhal_w(lines)};
   if (c.forcing == "sinusoid")
     out.E_total = lines.variance(); // the energy the sine actually carries
   return out;

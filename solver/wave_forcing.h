@@ -17,7 +17,7 @@ struct WaveConfig {
   double hs_swell = 1.5, hs_wind = 0.5;
   double fp_swell = 0.05, fp_wind = 0.16;
   double gamma_swell = 1.2, gamma_wind = 3.3;
-  std::string shape = "bretschneider"; // unimodal only: jonswap | bretschneider
+  std::string shape = "bretschneider";     // unimodal only: jonswap | bretschneider
   double hs = 1.5, fp = 0.05, gamma = 3.3; // unimodal only
   // sinusoid only: a sine at f_eff of the bimodal state above, with its energy or its St_w.
   std::string match = "st_w"; // energy | st_w

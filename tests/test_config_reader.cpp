@@ -1,11 +1,9 @@
 #include "case_config.h"
 #include "config_reader.h"
-
 #include "error.h"
 
-#include <gtest/gtest.h>
-
 #include <filesystem>
+#include <gtest/gtest.h>
 
 using namespace wap;
 
@@ -37,8 +35,7 @@ TEST(ConfigReader, NamesFileLineKeyAndRange) {
   EXPECT_NE(error_of("[sea_state]\nhs_wind = nan\n").find("out of range"), std::string::npos);
   EXPECT_NE(error_of("[sea_state]\nhs_wind = inf\n").find("out of range"), std::string::npos);
   EXPECT_NE(error_of("[waves]\nrealization = 0\n").find("waves.realization"), std::string::npos);
-  EXPECT_NE(error_of("[sea_state]\nforcing = 'tri'\n").find("allowed: bimodal"),
-            std::string::npos);
+  EXPECT_NE(error_of("[sea_state]\nforcing = 'tri'\n").find("allowed: bimodal"), std::string::npos);
 }
 
 TEST(ConfigReader, ReportsTomlSyntaxErrorsWithPosition) {

@@ -1,9 +1,10 @@
 #include "field_output.h"
 
+#include <filesystem>
 #include <gtest/gtest.h>
 #include <unistd.h>
-#include <vtkDataArray.h>
 #include <vtkCellData.h>
+#include <vtkDataArray.h>
 #include <vtkFieldData.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
@@ -11,8 +12,6 @@
 #include <vtkRectilinearGrid.h>
 #include <vtkXMLPolyDataReader.h>
 #include <vtkXMLRectilinearGridReader.h>
-
-#include <filesystem>
 
 using namespace wap;
 namespace fs = std::filesystem;

@@ -1,8 +1,7 @@
 #include "flow.h"
 
-#include <gtest/gtest.h>
-
 #include <cmath>
+#include <gtest/gtest.h>
 #include <memory>
 
 using namespace wap;
@@ -14,7 +13,8 @@ Vec2 taylor_green(double x, double y, double t, double nu) {
   return {-std::cos(x) * std::sin(y) * d, std::sin(x) * std::cos(y) * d};
 }
 
-std::unique_ptr<FlowSolver> make_tgv(int n, double dt, double nu, Convection c = Convection::central) {
+std::unique_ptr<FlowSolver> make_tgv(int n, double dt, double nu,
+                                     Convection c = Convection::central) {
   Grid g;
   g.x = uniform_axis(0.0, 2 * M_PI, n);
   g.y = uniform_axis(0.0, 2 * M_PI, n);
@@ -37,7 +37,8 @@ double run_error(FlowSolver& s, double T, double nu, const FlowSolver* ref = nul
   const Grid& g = s.grid();
   for (int j = 0; j < g.ny(); ++j)
     for (int i = 0; i < g.nx(); ++i) {
-      const double exact = ref ? ref->u()(i, j) : taylor_green(g.x.xf[i], g.y.xc[j], s.time(), nu).x;
+      const double exact =
+          ref ? ref->u()(i, j) : taylor_green(g.x.xf[i], g.y.xc[j], s.time(), nu).x;
       e = std::max(e, std::abs(s.u()(i, j) - exact));
     }
   return e;

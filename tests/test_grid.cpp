@@ -1,6 +1,5 @@
-#include "grid.h"
-
 #include "error.h"
+#include "grid.h"
 
 #include <gtest/gtest.h>
 

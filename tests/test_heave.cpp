@@ -1,10 +1,8 @@
+#include "error.h"
 #include "heave.h"
 
-#include "error.h"
-
-#include <gtest/gtest.h>
-
 #include <cmath>
+#include <gtest/gtest.h>
 
 using namespace wap;
 

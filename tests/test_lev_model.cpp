@@ -1,10 +1,8 @@
+#include "error.h"
 #include "lev_model.h"
 
-#include "error.h"
-
-#include <gtest/gtest.h>
-
 #include <cmath>
+#include <gtest/gtest.h>
 
 using namespace wap;
 
@@ -53,4 +51,6 @@ TEST(LevModel, ThrustGrowsWithStrouhal) {
   }
 }
 
-TEST(LevModel, RejectsNegativeStrouhal) { EXPECT_THROW(lev_model(-0.1), InputError); }
+TEST(LevModel, RejectsNegativeStrouhal) {
+  EXPECT_THROW(lev_model(-0.1), InputError);
+}

@@ -1,10 +1,8 @@
+#include "error.h"
 #include "metrics.h"
 
-#include "error.h"
-
-#include <gtest/gtest.h>
-
 #include <cmath>
+#include <gtest/gtest.h>
 #include <vector>
 
 using namespace wap;

@@ -1,8 +1,7 @@
 #include "pitch.h"
 
-#include <gtest/gtest.h>
-
 #include <cmath>
+#include <gtest/gtest.h>
 
 using namespace wap;
 

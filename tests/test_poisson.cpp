@@ -1,8 +1,7 @@
 #include "poisson.h"
 
-#include <gtest/gtest.h>
-
 #include <cmath>
+#include <gtest/gtest.h>
 
 using namespace wap;
 
@@ -18,7 +17,8 @@ double solve_error(int n, bool stretched) {
   std::vector<double> r(static_cast<std::size_t>(g.cells()));
   for (int j = 0; j < g.ny(); ++j)
     for (int i = 0; i < g.nx(); ++i)
-      r[i + j * g.nx()] = -2 * M_PI * M_PI * std::cos(M_PI * g.x.xc[i]) * std::cos(M_PI * g.y.xc[j]);
+      r[i + j * g.nx()] =
+          -2 * M_PI * M_PI * std::cos(M_PI * g.x.xc[i]) * std::cos(M_PI * g.y.xc[j]);
   s.solve(r);
   double e = 0, mean_exact = 0, area = 0;
   for (int j = 0; j < g.ny(); ++j)
@@ -30,8 +30,9 @@ double solve_error(int n, bool stretched) {
   mean_exact /= area;
   for (int j = 0; j < g.ny(); ++j)
     for (int i = 0; i < g.nx(); ++i)
-      e = std::max(e, std::abs(r[i + j * g.nx()] -
-                               (std::cos(M_PI * g.x.xc[i]) * std::cos(M_PI * g.y.xc[j]) - mean_exact)));
+      e = std::max(
+          e, std::abs(r[i + j * g.nx()] -
+                      (std::cos(M_PI * g.x.xc[i]) * std::cos(M_PI * g.y.xc[j]) - mean_exact)));
   return e;
 }
 } // namespace

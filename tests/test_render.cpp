@@ -1,10 +1,9 @@
 #include "vorticity_scene.h"
 
-#include <gtest/gtest.h>
-
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <gtest/gtest.h>
 
 using namespace wap::render;
 

@@ -1,10 +1,8 @@
+#include "error.h"
 #include "sea_state.h"
 
-#include "error.h"
-
-#include <gtest/gtest.h>
-
 #include <cmath>
+#include <gtest/gtest.h>
 
 using namespace wap;
 
@@ -24,7 +22,9 @@ struct Table1Row {
   int st_digits;
 };
 
-void PrintTo(const Table1Row& row, std::ostream* os) { *os << row.name; }
+void PrintTo(const Table1Row& row, std::ostream* os) {
+  *os << row.name;
+}
 
 class Table1 : public ::testing::TestWithParam<Table1Row> {};
 

@@ -1,14 +1,12 @@
-#include "wap_run.h"
-
 #include "error.h"
-
-#include <gtest/gtest.h>
-#include <unistd.h>
+#include "wap_run.h"
 
 #include <filesystem>
 #include <fstream>
+#include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 #include <sstream>
+#include <unistd.h>
 
 using namespace wap;
 namespace fs = std::filesystem;
@@ -101,7 +99,8 @@ dx = 0.05
 re = 1000
 ramp_time = 0
 t_end = 6.0
-)", "free.toml");
+)",
+                                  "free.toml");
   const fs::path dir = fs::temp_directory_path() / ("wap_free_" + std::to_string(::getpid()));
   fs::remove_all(dir);
   ASSERT_EQ(run_wap(c, dir, {}), 0);
@@ -124,8 +123,8 @@ t_end = 6.0
     ++rows;
   }
   EXPECT_GT(rows, 100);
-  EXPECT_LT(e_late, E0);        // no gain
-  EXPECT_LT(theta_min, 0.05);   // it did swing back
+  EXPECT_LT(e_late, E0);      // no gain
+  EXPECT_LT(theta_min, 0.05); // it did swing back
   EXPECT_LE(theta_max, 0.1 + 1e-6);
   fs::remove_all(dir);
 }
