@@ -137,24 +137,7 @@ void render_figure(const FigureSpec& f, const std::string& png_path) {
       pts->SetLegendVisibility(!s.label.empty());
     }
   }
-  ctx.window()->Render();
-  vtkNew<vtkWindowToImageFilter> grab;
-  grab->SetInput(ctx.window());
-  grab->SetInputBufferTypeToRGB();
-  grab->ReadFrontBufferOff();
-  grab->Update();
-  vtkImageData* img = grab->GetOutput();
-  int dims[3];
-  img->GetDimensions(dims);
-  Image out;
-  out.width = dims[0];
-  out.height = dims[1];
-  out.rgb.resize(static_cast<std::size_t>(dims[0]) * dims[1] * 3);
-  auto* src = static_cast<unsigned char*>(img->GetScalarPointer());
-  for (int y = 0; y < dims[1]; ++y)
-    std::copy_n(src + static_cast<std::size_t>(dims[1] - 1 - y) * dims[0] * 3, dims[0] * 3,
-                out.rgb.data() + static_cast<std::size_t>(y) * dims[0] * 3);
-  write_png(out, png_path);
+  write_png(grab(ctx), png_path);
 }
 
 } // namespace wap::render

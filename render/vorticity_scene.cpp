@@ -194,13 +194,17 @@ Image VorticityRenderer::render(const VorticityFrame& f) {
   cam->SetParallelScale(std::max(0.5 * (y1 - y0), 0.5 * (x1 - x0) / aspect));
   m.renderer->ResetCameraClippingRange();
 
-  m.context.window()->Render();
-  vtkNew<vtkWindowToImageFilter> grab;
-  grab->SetInput(m.context.window());
-  grab->SetInputBufferTypeToRGB();
-  grab->ReadFrontBufferOff();
-  grab->Update();
-  vtkImageData* img = grab->GetOutput();
+  return grab(m.context);
+}
+
+Image grab(OffscreenContext& context) {
+  context.window()->Render();
+  vtkNew<vtkWindowToImageFilter> filter;
+  filter->SetInput(context.window());
+  filter->SetInputBufferTypeToRGB();
+  filter->ReadFrontBufferOff();
+  filter->Update();
+  vtkImageData* img = filter->GetOutput();
   int dims[3];
   img->GetDimensions(dims);
   Image out;

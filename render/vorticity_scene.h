@@ -58,6 +58,9 @@ private:
 };
 
 void write_png(const Image& image, const std::string& path);
+// Renders the context's window and reads its pixels back (rows from the top).
+class OffscreenContext;
+Image grab(OffscreenContext& context);
 // Images side by side in `columns` columns (all the same size).
 Image tile(const std::vector<Image>& images, int columns);
 

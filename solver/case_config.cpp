@@ -8,13 +8,7 @@
 namespace wap {
 
 CaseConfig parse_case(std::string_view text, const std::string& origin) {
-  toml::table root;
-  try {
-    root = toml::parse(text, origin);
-  } catch (const toml::parse_error& e) {
-    throw InputError(origin + ":" + std::to_string(e.source().begin.line) + ":" +
-                     std::to_string(e.source().begin.column) + ": " + std::string(e.description()));
-  }
+  toml::table root = parse_toml(text, origin);
   TableReader top(&root, origin, "");
   CaseConfig c;
   c.name = top.text("name", c.name);

@@ -10,6 +10,9 @@
 
 namespace wap {
 
+// Parses TOML text; a syntax error becomes an InputError "origin:line:column: what".
+toml::table parse_toml(std::string_view text, const std::string& origin);
+
 // Edit distance, for "did you mean" suggestions.
 std::size_t edit_distance(const std::string& a, const std::string& b);
 // The candidate nearest to `key` (empty when none is close).

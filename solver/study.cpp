@@ -60,13 +60,7 @@ std::string ratio_text(double r) {
 } // namespace
 
 StudyConfig parse_study(std::string_view text, const std::string& origin) {
-  toml::table root;
-  try {
-    root = toml::parse(text, origin);
-  } catch (const toml::parse_error& e) {
-    throw InputError(origin + ":" + std::to_string(e.source().begin.line) + ":" +
-                     std::to_string(e.source().begin.column) + ": " + std::string(e.description()));
-  }
+  toml::table root = parse_toml(text, origin);
   StudyConfig s;
   TableReader top(&root, origin, "");
   s.name = top.text("name", s.name);
