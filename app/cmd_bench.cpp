@@ -4,6 +4,7 @@
 #include "commands.h"
 #include "flow.h"
 #include "forces.h"
+#include "vorticity_scene.h"
 
 #include <chrono>
 #include <cmath>
@@ -20,7 +21,53 @@ struct BenchOptions {
   int steps = 20, warmup = 5, samples = 3, threads = 0;
   bool json = false;
   std::string convection = "quick";
+  bool render = false;
 };
+
+// Frames per second of the vorticity renderer at 1280 x 720 on a field of about `cells`
+// cells (a Lamb-Oseen vortex street and a foil), reading excluded.
+int bench_render(const BenchOptions& o) {
+  const int ny = std::max(16, static_cast<int>(std::lround(std::sqrt(o.cells / 1.5))));
+  const int nx = static_cast<int>(std::lround(1.5 * ny));
+  render::VorticityFrame f;
+  for (int i = 0; i <= nx; ++i)
+    f.x.push_back(-1.0 + 5.0 * i / nx);
+  for (int j = 0; j <= ny; ++j)
+    f.y.push_back(-1.6 + 3.2 * j / ny);
+  for (double y : f.y)
+    for (double x : f.x) {
+      double w = 0;
+      for (int k = 0; k < 6; ++k) {
+        const double cx = 0.5 + 0.6 * k, cy = (k % 2 ? 0.3 : -0.3);
+        w += (k % 2 ? 30.0 : -30.0) * std::exp(-((x - cx) * (x - cx) + (y - cy) * (y - cy)) / 0.02);
+      }
+      f.omega.push_back(static_cast<float>(w));
+    }
+  for (int k = 0; k < 256; ++k)
+    f.outline.push_back({-0.1 + 0.5 + 0.5 * std::cos(2 * M_PI * k / 256), 0.04 * std::sin(2 * M_PI * k / 256)});
+  f.title = "bench";
+  render::VorticityRenderer r(render::SceneOptions{});
+  r.render(f); // warm-up: shaders, textures
+  double best = 1e300;
+  for (int m = 0; m < o.samples; ++m) {
+    const auto t0 = std::chrono::steady_clock::now();
+    for (int k = 0; k < o.steps; ++k) {
+      f.t = k;
+      (void)r.render(f);
+    }
+    best = std::min(best, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+  }
+  const double fps = o.steps / best;
+  if (o.json)
+    std::cout << nlohmann::json{{"cells", static_cast<long long>(nx) * ny}, {"frames", o.steps},
+                                {"width", 1280}, {"height", 720}, {"frames_per_second", fps}}
+                     .dump(2)
+              << "\n";
+  else
+    std::cout << "render: " << nx << " x " << ny << " cells at 1280 x 720: " << num(fps, 3)
+              << " frames/s (fastest of " << o.samples << " samples of " << o.steps << ")\n";
+  return 0;
+}
 } // namespace
 
 Action add_bench(CLI::App& app) {
@@ -45,9 +92,12 @@ Action add_bench(CLI::App& app) {
   cmd->add_option("--convection", o->convection, "central or quick")
       ->check(CLI::IsMember({"central", "quick"}))
       ->capture_default_str();
+  cmd->add_flag("--render", o->render, "Time the vorticity renderer (frames/s) instead of the solver");
   cmd->add_flag("--json", o->json,
                 "Print JSON: cells, steps, threads, ns_per_cell_step, breakdown");
   return [o]() {
+    if (o->render)
+      return bench_render(*o);
     if (o->threads > 0)
       omp_set_num_threads(o->threads);
     const int threads = omp_get_max_threads();

@@ -4,6 +4,8 @@
 #include "cli_util.h"
 #include "commands.h"
 #include "error.h"
+#include "frame_labels.h"
+#include "movie.h"
 #include "run.h"
 #include "wap_run.h"
 
@@ -29,6 +31,8 @@ struct RunOptions {
   std::string case_file, out, resume;
   int threads = 0;
   bool quiet = false;
+  bool render = false;
+  double render_interval = 0.1, render_range = 20.0;
 };
 
 std::string eta_text(double s) {
@@ -56,6 +60,16 @@ Action add_run(CLI::App& app) {
       ->check(CLI::Range(0, 1024))
       ->capture_default_str();
   cmd->add_flag("--quiet", o->quiet, "No progress line even on a terminal");
+  cmd->add_flag("--render", o->render,
+                "Render vorticity frames while running (RUN/frames, then RUN/movie.mp4); no field "
+                "files are needed");
+  cmd->add_option("--render-interval", o->render_interval,
+                  "Simulated time between frames when the case writes no fields")
+      ->check(in_range(1e-4, 1e4, true))
+      ->capture_default_str();
+  cmd->add_option("--render-range", o->render_range, "Colormap range of omega_z C/U")
+      ->check(in_range(0, 1e6, true))
+      ->capture_default_str();
   return [o]() {
     if (o->case_file.empty() && o->resume.empty())
       throw InputError("run: give a CASE file, or --resume RUN_DIR");
@@ -82,6 +96,28 @@ Action add_run(CLI::App& app) {
       RunControl ctl;
       ctl.resume = resume;
       ctl.stop_requested = [] { return g_stop_signal != 0; };
+      // Streaming: each field output goes straight to the renderer, frame by frame.
+      std::unique_ptr<render::VorticityRenderer> renderer;
+      int frame = 0;
+      if (o->render) {
+        render::SceneOptions so;
+        so.range = o->render_range;
+        so.follow = render::SceneOptions::Follow::heave;
+        so.view = {-1.0, 4.0, -2.5 * so.height / so.width, 2.5 * so.height / so.width};
+        renderer = std::make_unique<render::VorticityRenderer>(so);
+        std::filesystem::create_directories(std::filesystem::path(out) / "frames");
+        ctl.stream_interval = o->render_interval;
+        if (resume) // continue the numbering after the frames already there
+          for (const auto& e : std::filesystem::directory_iterator(std::filesystem::path(out) / "frames"))
+            if (e.path().extension() == ".png")
+              ++frame;
+        ctl.on_fields = [&](const FieldSnapshot& snap) {
+          char name[32];
+          std::snprintf(name, sizeof name, "frame_%05d.png", frame++);
+          render::write_png(renderer->render(to_frame(snap, c.name)),
+                            (std::filesystem::path(out) / "frames" / name).string());
+        };
+      }
       ctl.progress = [&](const WapProgress& p) {
         if (!should_print(p.step, p.total_steps))
           return;
@@ -94,6 +130,12 @@ Action add_run(CLI::App& app) {
       rc = run_wap(c, out, ctl);
       if (tty)
         std::fprintf(stderr, "\n");
+      if (o->render && rc == 0 && frame > 0) {
+        const auto movie = std::filesystem::path(out) / "movie.mp4";
+        render::encode_movie((std::filesystem::path(out) / "frames" / "frame_%05d.png").string(),
+                             30.0, movie, false);
+        std::cout << "wrote " << frame << " frames and " << movie.string() << "\n";
+      }
       if (rc == 4) {
         std::cerr << "wap: stopped by signal " << g_stop_signal << "; checkpoint written. "
                   << "Continue with: wap run --resume " << out << "\n";

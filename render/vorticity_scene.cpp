@@ -55,8 +55,12 @@ std::array<unsigned char, 3> colormap(double v, double range) {
 struct VorticityRenderer::Impl {
   OffscreenContext context;
   vtkNew<vtkRenderer> renderer;
-  vtkNew<vtkRectilinearGrid> grid;
-  vtkNew<vtkDataSetMapper> field_mapper;
+  // The field as quads of a polydata built once per grid: later frames only replace the
+  // scalars (no surface extraction per frame).
+  vtkNew<vtkPolyData> surface;
+  vtkNew<vtkFloatArray> omega;
+  std::vector<double> cached_x, cached_y;
+  vtkNew<vtkPolyDataMapper> field_mapper;
   vtkNew<vtkActor> field_actor;
   vtkNew<vtkPolyData> body;
   vtkNew<vtkPolyDataMapper> body_mapper;
@@ -76,7 +80,9 @@ VorticityRenderer::VorticityRenderer(SceneOptions o)
   m.renderer->SetBackground(1, 1, 1);
   m.renderer->UseFXAAOff();
   m.context.window()->AddRenderer(m.renderer);
-  m.field_mapper->SetInputData(m.grid);
+  m.omega->SetName("vorticity");
+  m.surface->GetPointData()->SetScalars(m.omega);
+  m.field_mapper->SetInputData(m.surface);
   m.field_mapper->SetLookupTable(m.lut);
   m.field_mapper->SetScalarRange(-o.range, o.range);
   m.field_mapper->SetScalarModeToUsePointData();
@@ -128,23 +134,30 @@ Image VorticityRenderer::render(const VorticityFrame& f) {
   const int nx = static_cast<int>(f.x.size()), ny = static_cast<int>(f.y.size());
   if (nx < 2 || ny < 2 || f.omega.size() != static_cast<std::size_t>(nx) * ny)
     throw std::runtime_error("render: vorticity array does not match the grid");
-  vtkNew<vtkDoubleArray> xs, ys, zs;
-  for (double v : f.x)
-    xs->InsertNextValue(v);
-  for (double v : f.y)
-    ys->InsertNextValue(v);
-  zs->InsertNextValue(0.0);
-  m.grid->SetDimensions(nx, ny, 1);
-  m.grid->SetXCoordinates(xs);
-  m.grid->SetYCoordinates(ys);
-  m.grid->SetZCoordinates(zs);
-  vtkNew<vtkFloatArray> w;
-  w->SetName("vorticity");
-  w->SetNumberOfValues(static_cast<vtkIdType>(f.omega.size()));
-  for (std::size_t k = 0; k < f.omega.size(); ++k)
-    w->SetValue(static_cast<vtkIdType>(k), f.omega[k]);
-  m.grid->GetPointData()->SetScalars(w);
-  m.grid->Modified();
+  if (f.x != m.cached_x || f.y != m.cached_y) {
+    vtkNew<vtkPoints> gp;
+    gp->SetNumberOfPoints(static_cast<vtkIdType>(nx) * ny);
+    vtkIdType id = 0;
+    for (double y : f.y)
+      for (double x : f.x)
+        gp->SetPoint(id++, x, y, 0.0);
+    vtkNew<vtkCellArray> quads;
+    quads->AllocateEstimate(static_cast<vtkIdType>(nx - 1) * (ny - 1), 4);
+    for (int j = 0; j + 1 < ny; ++j)
+      for (int i = 0; i + 1 < nx; ++i) {
+        const vtkIdType a = i + static_cast<vtkIdType>(j) * nx;
+        const vtkIdType q[4] = {a, a + 1, a + 1 + nx, a + nx};
+        quads->InsertNextCell(4, q);
+      }
+    m.surface->SetPoints(gp);
+    m.surface->SetPolys(quads);
+    m.cached_x = f.x;
+    m.cached_y = f.y;
+  }
+  m.omega->SetNumberOfValues(static_cast<vtkIdType>(f.omega.size()));
+  std::copy(f.omega.begin(), f.omega.end(), m.omega->GetPointer(0));
+  m.omega->Modified();
+  m.surface->Modified();
 
   vtkNew<vtkPoints> pts;
   vtkNew<vtkCellArray> poly, line;

@@ -62,11 +62,17 @@ std::string esc(const std::string& s) {
   return o;
 }
 
+// Whole or not at all: written beside the target, then renamed over it.
 void write_text(const fs::path& p, const std::string& s) {
-  std::ofstream out(p);
-  out << s;
-  if (!out)
-    throw std::runtime_error("cannot write " + p.string());
+  const fs::path tmp = p.string() + ".tmp";
+  {
+    std::ofstream out(tmp, std::ios::binary);
+    out << s;
+    out.flush();
+    if (!out)
+      throw std::runtime_error("cannot write " + p.string() + " (disk full or not writable?)");
+  }
+  fs::rename(tmp, p);
 }
 
 struct Row {
