@@ -6,7 +6,6 @@
 #include <cstdint>
 #include <cstdio>
 #include <fstream>
-#include <regex>
 #include <sstream>
 
 namespace wap {
@@ -145,12 +144,26 @@ void write_pvd(const fs::path& file, const std::vector<std::pair<double, std::st
 std::vector<std::pair<double, std::string>> read_pvd(const fs::path& file) {
   std::vector<std::pair<double, std::string>> out;
   std::ifstream in(file);
-  const std::regex re("timestep=\"([^\"]+)\"[^>]*file=\"([^\"]+)\"");
   std::string line;
+  // Lines <DataSet timestep="T" ... file="F"/> as written by wap (no XML parser needed).
+  auto attr = [](const std::string& l, const std::string& key, std::string& v) {
+    const auto a = l.find(key + "=\"");
+    if (a == std::string::npos)
+      return false;
+    const auto b = a + key.size() + 2, e = l.find('"', b);
+    if (e == std::string::npos)
+      return false;
+    v = l.substr(b, e - b);
+    return true;
+  };
   while (std::getline(in, line)) {
-    std::smatch m;
-    if (std::regex_search(line, m, re))
-      out.emplace_back(std::stod(m[1].str()), m[2].str());
+    std::string t, f;
+    if (attr(line, "timestep", t) && attr(line, "file", f)) {
+      try {
+        out.emplace_back(std::stod(t), f);
+      } catch (const std::exception&) {
+      }
+    }
   }
   return out;
 }
