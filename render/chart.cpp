@@ -119,7 +119,7 @@ void render_figure(const FigureSpec& f, const std::string& png_path) {
       }
     auto t = table_of(s.x, s.y);
     keep.push_back(t);
-    if (s.style != Series::Style::points) {
+    if (s.style != Series::Style::points && s.x.size() >= 2) {
       vtkPlot* line = chart->AddPlot(vtkChart::LINE);
       line->SetInputData(t, 0, 1);
       line->SetColor(r, g, b, 255);
