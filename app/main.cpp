@@ -2,10 +2,14 @@
 #include "commands.h"
 #include "error.h"
 
+#include <csignal>
 #include <iostream>
 #include <map>
 
 int main(int argc, char** argv) {
+  // A file-size limit (ulimit -f) then fails the write, like a full disk, instead of killing
+  // the process: the error reaches the user with the file's name.
+  std::signal(SIGXFSZ, SIG_IGN);
   CLI::App app{"wap: wave-assisted propulsion simulator and report generator.\n"
                "All quantities are non-dimensional: lengths by the chord C, velocities by U,\n"
                "time by C/U (see docs/)."};

@@ -77,5 +77,10 @@ fi
 "$WAP" run "$tmp/case.toml" --out /proc/wap-cannot-write > /dev/null 2> "$tmp/err"
 rc=$?
 [ $rc -ne 0 ] && grep -q "cannot" "$tmp/err" && [ "$(wc -l < "$tmp/err")" -eq 1 ]; check "unwritable folder: one clear line ($(cat "$tmp/err"))" $?
+# A full disk, simulated by a file-size limit of 200 kB: a clear error, exit non-zero, no crash.
+(ulimit -f 200; exec "$WAP" run "$tmp/case.toml" --out "$tmp/full" --threads 1) > /dev/null 2> "$tmp/full.err"
+rc=$?
+[ $rc -ne 0 ] && [ $rc -lt 128 ] && grep -q "cannot write" "$tmp/full.err" && [ ! -f "$tmp/full/metrics.json" ]
+check "full disk (file-size limit): exit $rc, $(head -c 160 "$tmp/full.err")" $?
 if [ $fail -ne 0 ]; then echo "interruption tests failed"; exit 1; fi
 echo "interruption tests passed"
