@@ -40,6 +40,9 @@ check "render exit 0" $?
 probe=$(ffprobe -v error -count_frames -select_streams v:0 -show_entries stream=codec_name,nb_read_frames -of csv=p=0 "$tmp/s/runs/SS2_bimodal_f6_R1/movie.mp4")
 frames=$(ls "$tmp/s/runs/SS2_bimodal_f6_R1/frames" | wc -l)
 [ "$probe" = "h264,$frames" ]; check "movie is H.264 with one frame per field output ($probe, $frames frames)" $?
+duration=$(ffprobe -v error -show_entries format=duration -of csv=p=0 "$tmp/s/runs/SS2_bimodal_f6_R1/movie.mp4")
+python3 -c "import sys; sys.exit(0 if abs($duration - $frames / 30.0) < 0.1 else 1)"
+check "movie lasts frames / 30 fps ($duration s)" $?
 "$WAP" report "$tmp/s" > "$tmp/report.log" 2>&1
 check "report exit 0" $?
 index="$tmp/s/report/index.html"
