@@ -82,5 +82,25 @@ rc=$?
 rc=$?
 [ $rc -ne 0 ] && [ $rc -lt 128 ] && grep -q "cannot write" "$tmp/full.err" && [ ! -f "$tmp/full/metrics.json" ]
 check "full disk (file-size limit): exit $rc, $(head -c 160 "$tmp/full.err")" $?
+# A study whose case fails (this sea state's heave does not fit the domain) marks it failed
+# with the reason and goes on with the rest.
+cat > "$tmp/study.toml" <<'TOML'
+name = "mixed"
+[study]
+dx = 0.08
+t_end = 0.5
+ramp_time = 0.2
+[[sea_state]]
+name = "huge"
+hs_wind = 20.0
+[[sea_state]]
+name = "SS2"
+hs_wind = 1.5
+TOML
+"$WAP" study run "$tmp/study.toml" --out "$tmp/mixed" --jobs 2 > /dev/null 2>&1
+rc=$?
+grep -q '^huge_bimodal_f5_R1,.*,failed,wap run exited with 2' "$tmp/mixed/summary.csv" &&
+  grep -q '^SS2_bimodal_f5_R1,.*,finished,' "$tmp/mixed/summary.csv" && [ $rc -ne 0 ]
+check "a failed case is marked with its reason; the others finish" $?
 if [ $fail -ne 0 ]; then echo "interruption tests failed"; exit 1; fi
 echo "interruption tests passed"
