@@ -1,5 +1,7 @@
 #include "field_reader.h"
 
+#include "pvd.h"
+
 #include <fstream>
 #include <stdexcept>
 #include <vtkDataArray.h>
@@ -17,32 +19,6 @@ namespace wap::render {
 namespace fs = std::filesystem;
 
 namespace {
-std::vector<std::pair<double, std::string>> pvd_entries(const fs::path& file) {
-  std::vector<std::pair<double, std::string>> out;
-  std::ifstream in(file);
-  std::string line;
-  // Lines <DataSet timestep="T" ... file="F"/> as written by wap (no XML parser needed).
-  auto attr = [](const std::string& l, const std::string& key, std::string& v) {
-    const auto a = l.find(key + "=\"");
-    if (a == std::string::npos)
-      return false;
-    const auto b = a + key.size() + 2, e = l.find('"', b);
-    if (e == std::string::npos)
-      return false;
-    v = l.substr(b, e - b);
-    return true;
-  };
-  while (std::getline(in, line)) {
-    std::string t, f;
-    if (attr(line, "timestep", t) && attr(line, "file", f)) {
-      try {
-        out.emplace_back(std::stod(t), f);
-      } catch (const std::exception&) {
-      }
-    }
-  }
-  return out;
-}
 
 double field_value(vtkFieldData* fd, const char* name) {
   if (!fd)
@@ -53,12 +29,12 @@ double field_value(vtkFieldData* fd, const char* name) {
 } // namespace
 
 std::vector<FieldEntry> list_fields(const fs::path& run) {
-  const auto fields = pvd_entries(run / "fields.pvd");
+  const auto fields = read_pvd(run / "fields.pvd");
   if (fields.empty())
     throw std::runtime_error(
         run.string() + " has no fields (fields.pvd): run the case with "
                        "simulation.fields_every > 0, or render while running (wap run --render)");
-  const auto bodies = pvd_entries(run / "body.pvd");
+  const auto bodies = read_pvd(run / "body.pvd");
   std::vector<FieldEntry> out;
   for (std::size_t k = 0; k < fields.size(); ++k) {
     FieldEntry e;

@@ -141,31 +141,4 @@ void write_pvd(const fs::path& file, const std::vector<std::pair<double, std::st
   write_file_atomic(file, s.str());
 }
 
-std::vector<std::pair<double, std::string>> read_pvd(const fs::path& file) {
-  std::vector<std::pair<double, std::string>> out;
-  std::ifstream in(file);
-  std::string line;
-  // Lines <DataSet timestep="T" ... file="F"/> as written by wap (no XML parser needed).
-  auto attr = [](const std::string& l, const std::string& key, std::string& v) {
-    const auto a = l.find(key + "=\"");
-    if (a == std::string::npos)
-      return false;
-    const auto b = a + key.size() + 2, e = l.find('"', b);
-    if (e == std::string::npos)
-      return false;
-    v = l.substr(b, e - b);
-    return true;
-  };
-  while (std::getline(in, line)) {
-    std::string t, f;
-    if (attr(line, "timestep", t) && attr(line, "file", f)) {
-      try {
-        out.emplace_back(std::stod(t), f);
-      } catch (const std::exception&) {
-      }
-    }
-  }
-  return out;
-}
-
 } // namespace wap

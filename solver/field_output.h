@@ -5,6 +5,7 @@
 // body/NNNNNN.vtp with h, theta, CT, time as field data; fields.pvd and body.pvd collect them.
 #include "body.h"
 #include "flow.h"
+#include "pvd.h"
 
 #include <filesystem>
 #include <string>
@@ -36,7 +37,5 @@ void write_snapshot(const std::filesystem::path& dir, int index, const FieldSnap
 // A ParaView collection: (time, relative file) pairs, rewritten whole (atomically) each time.
 void write_pvd(const std::filesystem::path& file,
                const std::vector<std::pair<double, std::string>>& entries);
-// Entries of an existing collection (empty if there is none).
-std::vector<std::pair<double, std::string>> read_pvd(const std::filesystem::path& file);
 
 } // namespace wap
