@@ -1,31 +1,20 @@
 #include "vorticity_scene.h"
 
+#include "field_raster.h"
 #include "offscreen.h"
 
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
-#include <vtkActor.h>
-#include <vtkCamera.h>
-#include <vtkCellArray.h>
 #include <vtkColorTransferFunction.h>
-#include <vtkDataSetMapper.h>
-#include <vtkDoubleArray.h>
-#include <vtkFloatArray.h>
 #include <vtkGenericOpenGLRenderWindow.h>
 #include <vtkImageData.h>
 #include <vtkNew.h>
 #include <vtkPNGWriter.h>
-#include <vtkPointData.h>
-#include <vtkPoints.h>
-#include <vtkPolyData.h>
-#include <vtkPolyDataMapper.h>
-#include <vtkProperty.h>
-#include <vtkRectilinearGrid.h>
 #include <vtkRenderer.h>
 #include <vtkScalarBarActor.h>
-#include <vtkTextActor.h>
 #include <vtkTextProperty.h>
+#include <vtkTextRenderer.h>
 #include <vtkUnsignedCharArray.h>
 #include <vtkWindowToImageFilter.h>
 
@@ -53,142 +42,140 @@ std::array<unsigned char, 3> colormap(double v, double range) {
 }
 
 struct VorticityRenderer::Impl {
-  OffscreenContext context;
-  vtkNew<vtkRenderer> renderer;
-  // The field as quads of a polydata built once per grid: later frames only replace the
-  // scalars (no surface extraction per frame).
-  vtkNew<vtkPolyData> surface;
-  vtkNew<vtkFloatArray> omega;
-  std::vector<double> cached_x, cached_y;
-  vtkNew<vtkPolyDataMapper> field_mapper;
-  vtkNew<vtkActor> field_actor;
-  vtkNew<vtkPolyData> body;
-  vtkNew<vtkPolyDataMapper> body_mapper;
-  vtkNew<vtkActor> body_actor, body_edge;
-  vtkNew<vtkPolyDataMapper> edge_mapper;
-  vtkNew<vtkPolyData> edge;
-  vtkNew<vtkScalarBarActor> bar;
-  vtkNew<vtkTextActor> text;
-  vtkSmartPointer<vtkColorTransferFunction> lut;
-  Impl(int w, int h) : context(w, h) {}
+  // The field, the foil and the labels are drawn on the CPU into `pixels` (see
+  // field_raster.h); no OpenGL runs per frame. VTK lays out the colour bar (rendered once,
+  // off-screen) and draws the labels through FreeType.
+  ColorTable colors;
+  std::vector<std::uint8_t> pixels;
+  Overlay bar;
+  vtkNew<vtkTextProperty> text;
 };
 
-VorticityRenderer::VorticityRenderer(SceneOptions o)
-    : options_(o), impl_(std::make_unique<Impl>(o.width, o.height)) {
-  Impl& m = *impl_;
-  m.lut = make_lut(o.range);
-  m.renderer->SetBackground(1, 1, 1);
-  m.renderer->UseFXAAOff();
-  m.context.window()->AddRenderer(m.renderer);
-  m.omega->SetName("vorticity");
-  m.surface->GetPointData()->SetScalars(m.omega);
-  m.field_mapper->SetInputData(m.surface);
-  m.field_mapper->SetLookupTable(m.lut);
-  m.field_mapper->SetScalarRange(-o.range, o.range);
-  m.field_mapper->SetScalarModeToUsePointData();
-  m.field_mapper->InterpolateScalarsBeforeMappingOn();
-  m.field_actor->SetMapper(m.field_mapper);
-  m.renderer->AddActor(m.field_actor);
-  m.body_mapper->SetInputData(m.body);
-  m.body_actor->SetMapper(m.body_mapper);
-  m.body_actor->GetProperty()->SetColor(0.35, 0.35, 0.35);
-  m.body_actor->GetProperty()->LightingOff();
-  m.renderer->AddActor(m.body_actor);
-  m.edge_mapper->SetInputData(m.edge);
-  m.body_edge->SetMapper(m.edge_mapper);
-  m.body_edge->GetProperty()->SetColor(0, 0, 0);
-  m.body_edge->GetProperty()->SetLineWidth(1.5);
-  m.body_edge->GetProperty()->LightingOff();
-  m.renderer->AddActor(m.body_edge);
-  m.field_actor->GetProperty()->LightingOff();
-  if (o.colorbar) {
-    m.bar->SetLookupTable(m.lut);
-    m.bar->SetTitle("vorticity  omega_z C/U"); // VTK's built-in font has no Greek
-    m.bar->SetNumberOfLabels(5);
-    m.bar->SetOrientationToHorizontal();
-    m.bar->SetPosition(0.60, 0.03);
-    m.bar->SetWidth(0.36);
-    m.bar->SetHeight(0.11);
-    m.bar->SetLabelFormat("%.0f");
-    m.bar->UnconstrainedFontSizeOn();
-    for (vtkTextProperty* p : {m.bar->GetTitleTextProperty(), m.bar->GetLabelTextProperty()}) {
-      p->SetColor(0, 0, 0);
-      p->SetFontSize(std::max(12, o.height / 40));
-      p->ItalicOff();
-      p->BoldOff();
-      p->ShadowOff();
-    }
-    m.renderer->AddActor2D(m.bar);
+namespace {
+// The colour bar as an overlay: VTK's scalar bar drawn off-screen once on white and once on
+// black; where the two differ the bar is partly transparent (alpha = 1 - (white - black)).
+Overlay colour_bar(const SceneOptions& o, vtkColorTransferFunction* lut) {
+  OffscreenContext context(o.width, o.height);
+  vtkNew<vtkRenderer> renderer;
+  renderer->UseFXAAOff();
+  context.window()->AddRenderer(renderer);
+  vtkNew<vtkScalarBarActor> bar;
+  bar->SetLookupTable(lut);
+  bar->SetTitle("vorticity  omega_z C/U"); // VTK's built-in font has no Greek
+  bar->SetNumberOfLabels(5);
+  bar->SetOrientationToHorizontal();
+  bar->SetPosition(0.60, 0.03);
+  bar->SetWidth(0.36);
+  bar->SetHeight(0.13);
+  bar->SetLabelFormat("%.0f");
+  bar->UnconstrainedFontSizeOn();
+  for (vtkTextProperty* p : {bar->GetTitleTextProperty(), bar->GetLabelTextProperty()}) {
+    p->SetColor(0, 0, 0);
+    p->SetFontSize(std::max(12, o.height / 40));
+    p->ItalicOff();
+    p->BoldOff();
+    p->ShadowOff();
   }
-  m.text->GetTextProperty()->SetColor(0, 0, 0);
-  m.text->GetTextProperty()->SetFontSize(std::max(12, o.height / 30));
-  m.text->GetTextProperty()->SetVerticalJustificationToTop();
-  m.text->SetPosition(0.012 * o.width, 0.975 * o.height);
-  m.renderer->AddActor2D(m.text);
+  renderer->AddActor2D(bar);
+  renderer->SetBackground(1, 1, 1);
+  const Image white = grab(context);
+  renderer->SetBackground(0, 0, 0);
+  const Image black = grab(context);
+  Overlay out;
+  int x0 = white.width, x1 = -1, y0 = white.height, y1 = -1;
+  std::vector<std::uint8_t> alpha(static_cast<std::size_t>(white.width) * white.height);
+  for (std::size_t k = 0; k < alpha.size(); ++k) {
+    int diff = 0;
+    for (int ch = 0; ch < 3; ++ch)
+      diff += white.rgb[3 * k + ch] - black.rgb[3 * k + ch];
+    alpha[k] = static_cast<std::uint8_t>(std::clamp(255 - (diff + 1) / 3, 0, 255));
+    if (alpha[k] > 0) {
+      const int x = static_cast<int>(k % white.width), y = static_cast<int>(k / white.width);
+      x0 = std::min(x0, x);
+      x1 = std::max(x1, x);
+      y0 = std::min(y0, y);
+      y1 = std::max(y1, y);
+    }
+  }
+  if (x1 < x0)
+    return out;
+  out.left = x0;
+  out.top = y0;
+  out.width = x1 - x0 + 1;
+  out.height = y1 - y0 + 1;
+  for (int y = y0; y <= y1; ++y)
+    for (int x = x0; x <= x1; ++x) {
+      const std::size_t k = static_cast<std::size_t>(y) * white.width + x;
+      out.alpha.push_back(alpha[k]);
+      for (int ch = 0; ch < 3; ++ch)
+        out.rgb.push_back(black.rgb[3 * k + ch]);
+    }
+  return out;
+}
+
+// `text` drawn by FreeType with its top-left corner at pixel (left, top).
+Overlay text_overlay(vtkTextProperty* prop, const std::string& text, int left, int top) {
+  Overlay out;
+  if (text.empty())
+    return out;
+  vtkNew<vtkImageData> img;
+  int dims[2];
+  if (!vtkTextRenderer::GetInstance()->RenderString(prop, text, img, dims, 72) ||
+      img->GetNumberOfScalarComponents() != 4 || img->GetScalarType() != VTK_UNSIGNED_CHAR)
+    return out;
+  int ext[6];
+  img->GetExtent(ext);
+  out.width = ext[1] - ext[0] + 1;
+  out.height = ext[3] - ext[2] + 1;
+  // The extent's origin is the anchor (top-left justified), and VTK's rows run upwards:
+  // extent row ext[3] is the top one.
+  out.left = left + ext[0];
+  out.top = top - ext[3];
+  const auto* src = static_cast<const unsigned char*>(img->GetScalarPointer());
+  for (int r = 0; r < out.height; ++r) {
+    const unsigned char* row = src + static_cast<std::size_t>(out.height - 1 - r) * out.width * 4;
+    for (int c = 0; c < out.width; ++c) {
+      const int a = row[4 * c + 3];
+      out.alpha.push_back(static_cast<std::uint8_t>(a));
+      for (int ch = 0; ch < 3; ++ch)
+        out.rgb.push_back(static_cast<std::uint8_t>((row[4 * c + ch] * a + 127) / 255));
+    }
+  }
+  return out;
+}
+} // namespace
+
+VorticityRenderer::VorticityRenderer(SceneOptions o)
+    : options_(o), impl_(std::make_unique<Impl>()) {
+  Impl& m = *impl_;
+  const auto lut = make_lut(o.range);
+  m.colors.range = o.range;
+  constexpr int table_size = 1024;
+  for (int k = 0; k < table_size; ++k) {
+    double c[3];
+    lut->GetColor(-o.range + 2.0 * o.range * k / (table_size - 1), c);
+    m.colors.table.push_back({static_cast<std::uint8_t>(std::lround(255 * c[0])),
+                              static_cast<std::uint8_t>(std::lround(255 * c[1])),
+                              static_cast<std::uint8_t>(std::lround(255 * c[2]))});
+  }
+  if (o.colorbar)
+    m.bar = colour_bar(o, lut);
+  m.text->SetColor(0, 0, 0);
+  m.text->SetFontSize(std::max(12, o.height / 30));
+  m.text->SetJustificationToLeft();
+  m.text->SetVerticalJustificationToTop();
 }
 
 VorticityRenderer::~VorticityRenderer() = default;
 
-Image VorticityRenderer::render(const VorticityFrame& f) {
-  Impl& m = *impl_;
-  const int nx = static_cast<int>(f.x.size()), ny = static_cast<int>(f.y.size());
-  if (nx < 2 || ny < 2 || f.omega.size() != static_cast<std::size_t>(nx) * ny)
-    throw std::runtime_error("render: vorticity array does not match the grid");
-  if (f.x != m.cached_x || f.y != m.cached_y) {
-    vtkNew<vtkPoints> gp;
-    gp->SetNumberOfPoints(static_cast<vtkIdType>(nx) * ny);
-    vtkIdType id = 0;
-    for (double y : f.y)
-      for (double x : f.x)
-        gp->SetPoint(id++, x, y, 0.0);
-    vtkNew<vtkCellArray> quads;
-    quads->AllocateEstimate(static_cast<vtkIdType>(nx - 1) * (ny - 1), 4);
-    for (int j = 0; j + 1 < ny; ++j)
-      for (int i = 0; i + 1 < nx; ++i) {
-        const vtkIdType a = i + static_cast<vtkIdType>(j) * nx;
-        const vtkIdType q[4] = {a, a + 1, a + 1 + nx, a + nx};
-        quads->InsertNextCell(4, q);
-      }
-    m.surface->SetPoints(gp);
-    m.surface->SetPolys(quads);
-    m.cached_x = f.x;
-    m.cached_y = f.y;
-  }
-  m.omega->SetNumberOfValues(static_cast<vtkIdType>(f.omega.size()));
-  std::copy(f.omega.begin(), f.omega.end(), m.omega->GetPointer(0));
-  m.omega->Modified();
-  m.surface->Modified();
-
-  vtkNew<vtkPoints> pts;
-  vtkNew<vtkCellArray> poly, line;
-  double cx = 0, cy = 0;
-  if (!f.outline.empty()) {
-    poly->InsertNextCell(static_cast<int>(f.outline.size()));
-    line->InsertNextCell(static_cast<int>(f.outline.size()) + 1);
-    for (std::size_t k = 0; k < f.outline.size(); ++k) {
-      pts->InsertNextPoint(f.outline[k][0], f.outline[k][1], 0.01);
-      poly->InsertCellPoint(static_cast<vtkIdType>(k));
-      line->InsertCellPoint(static_cast<vtkIdType>(k));
-      cx += f.outline[k][0] / f.outline.size();
-      cy += f.outline[k][1] / f.outline.size();
-    }
-    line->InsertCellPoint(0);
-  }
-  m.body->SetPoints(pts);
-  m.body->SetPolys(poly);
-  m.body->Modified();
-  m.edge->SetPoints(pts);
-  m.edge->SetLines(line);
-  m.edge->Modified();
-
-  std::string label = f.title;
-  for (const auto& l : f.labels)
-    label += (label.empty() ? "" : "\n") + l;
-  m.text->SetInput(label.c_str());
-
-  // Parallel projection fitting the view box (centred on the body when following).
+PixelView VorticityRenderer::pixel_view(const VorticityFrame& f) const {
   auto [x0, x1, y0, y1] = options_.view;
   if (options_.follow != SceneOptions::Follow::none && !f.outline.empty()) {
+    double cx = 0, cy = 0;
+    for (const auto& p : f.outline) {
+      cx += p[0] / f.outline.size();
+      cy += p[1] / f.outline.size();
+    }
     const double hx = 0.5 * (x1 - x0), hy = 0.5 * (y1 - y0);
     if (options_.follow == SceneOptions::Follow::both) {
       x0 = cx - hx;
@@ -197,17 +184,38 @@ Image VorticityRenderer::render(const VorticityFrame& f) {
     y0 = cy - hy;
     y1 = cy + hy;
   }
-  vtkCamera* cam = m.renderer->GetActiveCamera();
-  cam->ParallelProjectionOn();
-  const double mx = 0.5 * (x0 + x1), my = 0.5 * (y0 + y1);
-  cam->SetFocalPoint(mx, my, 0);
-  cam->SetPosition(mx, my, 10);
-  cam->SetViewUp(0, 1, 0);
+  // The whole box in view, centred, with square pixels.
   const double aspect = static_cast<double>(options_.width) / options_.height;
-  cam->SetParallelScale(std::max(0.5 * (y1 - y0), 0.5 * (x1 - x0) / aspect));
-  m.renderer->ResetCameraClippingRange();
+  const double half_h = std::max(0.5 * (y1 - y0), 0.5 * (x1 - x0) / aspect);
+  PixelView v;
+  v.width = options_.width;
+  v.height = options_.height;
+  v.pixel = 2.0 * half_h / options_.height;
+  v.x0 = 0.5 * (x0 + x1) - 0.5 * v.pixel * options_.width;
+  v.y1 = 0.5 * (y0 + y1) + half_h;
+  return v;
+}
 
-  return grab(m.context);
+Image VorticityRenderer::render(const VorticityFrame& f) {
+  Impl& m = *impl_;
+  const std::size_t nx = f.x.size(), ny = f.y.size();
+  if (nx < 2 || ny < 2 || f.omega.size() != nx * ny)
+    throw std::runtime_error("render: vorticity array does not match the grid");
+  const PixelView v = pixel_view(f);
+  raster_field(f.x, f.y, f.omega, m.colors, v, {255, 255, 255}, m.pixels);
+  raster_polygon(f.outline, v, {89, 89, 89}, {0, 0, 0}, 1.3, m.pixels);
+  composite(m.bar, v.width, v.height, m.pixels);
+  std::string label = f.title;
+  for (const auto& l : f.labels)
+    label += (label.empty() ? "" : "\n") + l;
+  composite(text_overlay(m.text, label, static_cast<int>(0.012 * v.width),
+                         static_cast<int>(0.025 * v.height)),
+            v.width, v.height, m.pixels);
+  Image out;
+  out.width = v.width;
+  out.height = v.height;
+  out.rgb = m.pixels;
+  return out;
 }
 
 Image grab(OffscreenContext& context) {

@@ -8,6 +8,8 @@
 
 namespace wap::render {
 
+struct PixelView;
+
 // One instant of the flow, as the renderer needs it (no solver types).
 struct VorticityFrame {
   std::vector<double> x, y;                   // grid point coordinates, increasing (nx + 1, ny + 1)
@@ -53,6 +55,8 @@ public:
 
 private:
   struct Impl;
+  // Where the frame's pixels lie in lab coordinates (the view box, following the body).
+  PixelView pixel_view(const VorticityFrame& frame) const;
   SceneOptions options_;
   std::unique_ptr<Impl> impl_;
 };

@@ -4,6 +4,7 @@ set(WAP_TEST_SOURCES
   test_config_reader.cpp
   test_cylinder.cpp
   test_field_output.cpp
+  test_field_raster.cpp
   test_flow.cpp
   test_grid.cpp
   test_heave.cpp
