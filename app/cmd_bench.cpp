@@ -137,6 +137,7 @@ Action add_bench(CLI::App& app) {
       advance();
     double best = 1e300;
     FlowSolver::Timing before = s.timing(), best_split{};
+    const long long iterations_before = s.poisson().total_iterations();
     for (int m = 0; m < o->samples; ++m) {
       before = s.timing();
       const auto t0 = std::chrono::steady_clock::now();
@@ -152,6 +153,9 @@ Action add_bench(CLI::App& app) {
       }
     }
     const double per = 1e9 / (static_cast<double>(g.cells()) * o->steps);
+    const double iterations =
+        static_cast<double>(s.poisson().total_iterations() - iterations_before) /
+        (static_cast<double>(o->steps) * o->samples);
     const double ns = best * per;
     if (o->json) {
       nlohmann::json j{{"cells", g.cells()},
@@ -170,7 +174,8 @@ Action add_bench(CLI::App& app) {
                          {"forces", (best - best_split.rhs - best_split.ib - best_split.poisson -
                                      best_split.other) *
                                         per}}},
-                       {"poisson_factor_s", s.poisson_factor_seconds()}};
+                       {"poisson_setup_s", s.poisson_factor_seconds()},
+                       {"poisson_iterations_per_step", iterations}};
       std::cout << j.dump(2) << "\n";
     } else {
       std::cout << "grid " << nx << " x " << ny << " = " << g.cells() << " cells, " << threads
@@ -179,7 +184,8 @@ Action add_bench(CLI::App& app) {
                 << "  advection+diffusion " << num(best_split.rhs * per, 3) << ", IB "
                 << num(best_split.ib * per, 3) << ", Poisson " << num(best_split.poisson * per, 3)
                 << ", projection+rest " << num(best_split.other * per, 3)
-                << "\n  Poisson factorisation " << num(s.poisson_factor_seconds(), 3) << " s\n";
+                << "\n  Poisson set-up " << num(s.poisson_factor_seconds(), 3) << " s, "
+                << num(iterations, 3) << " PCG iterations per step\n";
     }
     return 0;
   };

@@ -1,5 +1,7 @@
 // Validation program: flow past a circular cylinder (D = 1) at Re = 40 or 100.
-// Usage: wap_cylinder RE DX T_END [DOMAIN_SCALE] -> prints CD, CL, St, L/D.
+// Usage: wap_cylinder RE DX T_END [DOMAIN_SCALE [POISSON_TOL]] -> prints CD, CL, St, L/D.
+// POISSON_TOL 0 uses the direct (CHOLMOD) pressure solve, otherwise multigrid to that
+// tolerance (default: the solver's default).
 #include "flow.h"
 #include "forces.h"
 
@@ -23,6 +25,12 @@ int main(int argc, char** argv) {
   p.nu = 1.0 / Re;
   p.dt = stable_dt(g, p.nu, 1.5, 0.3);
   p.max_cfl = 1.0;
+  if (argc > 5) {
+    const double tol = std::atof(argv[5]);
+    p.poisson.method = tol > 0 ? PoissonMethod::multigrid : PoissonMethod::direct;
+    if (tol > 0)
+      p.poisson.tolerance = tol;
+  }
   auto shape = make_ellipse(0.5, 0.5, {0, 0});
   FlowSolver s(g, p, shape.get());
   std::printf("grid %d x %d = %lld cells, dt = %g, factor %.2f s\n", g.nx(), g.ny(), g.cells(),

@@ -56,7 +56,7 @@ double stable_dt(const Grid& g, double nu, double u_max, double cfl) {
 }
 
 FlowSolver::FlowSolver(Grid grid, FlowParams params, const Shape* shape)
-    : grid_(std::move(grid)), params_(std::move(params)), shape_(shape), poisson_(grid_) {
+    : grid_(std::move(grid)), params_(std::move(params)), shape_(shape), poisson_(grid_, params_.poisson) {
   const int nx = grid_.nx(), ny = grid_.ny();
   extend(grid_.x, grid_.periodic_x, xf_, xc_, wx_);
   extend(grid_.y, grid_.periodic_y, yf_, yc_, wy_);
@@ -373,12 +373,16 @@ void FlowSolver::save(std::vector<double>& out) const {
   out.push_back(have_old_ ? 1.0 : 0.0);
   for (const Field* f : {&u_, &v_, &p_, &Hu_old_, &Hv_old_})
     out.insert(out.end(), f->data().begin(), f->data().end());
+  const std::vector<double> warm = poisson_.warm_start();
+  out.insert(out.end(), warm.begin(), warm.end());
 }
 
 void FlowSolver::load(const std::vector<double>& in) {
   std::size_t need = 3;
   for (const Field* f : {&u_, &v_, &p_, &Hu_old_, &Hv_old_})
     need += f->data().size();
+  const std::size_t warm = poisson_.warm_start().size();
+  need += warm;
   if (in.size() != need)
     throw std::runtime_error("checkpoint does not match this grid");
   t_ = in[0];
@@ -390,6 +394,8 @@ void FlowSolver::load(const std::vector<double>& in) {
               in.begin() + static_cast<long>(k + f->data().size()), f->data().begin());
     k += f->data().size();
   }
+  if (warm > 0)
+    poisson_.set_warm_start(std::vector<double>(in.begin() + static_cast<long>(k), in.end()));
 }
 
 } // namespace wap

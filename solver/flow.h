@@ -30,6 +30,7 @@ struct FlowParams {
   Convection convection = Convection::central;
   double dt = 1e-3;
   double max_cfl = 2.0; // a step above this is divergence
+  PoissonOptions poisson;
 };
 
 // A time step inside the stability limits of the explicit scheme: convective CFL `cfl` for
@@ -72,6 +73,7 @@ public:
   // the natural place of vorticity on a staggered grid.
   void vorticity_at_corners(std::vector<float>& out) const;
   double poisson_factor_seconds() const { return poisson_.factor_seconds(); }
+  const PoissonSolver& poisson() const { return poisson_; }
 
   // Time spent per part since construction (seconds): advection/diffusion, IB, Poisson.
   struct Timing {

@@ -9,6 +9,13 @@
 
 namespace wap {
 
+PoissonOptions poisson_options(const FlowCase& c) {
+  PoissonOptions o;
+  o.method = c.pressure_solver == "direct" ? PoissonMethod::direct : PoissonMethod::multigrid;
+  o.tolerance = c.pressure_tolerance;
+  return o;
+}
+
 FlowCase read_flow_case(TableReader& root) {
   FlowCase c;
   const double inf = Range{}.hi;
@@ -21,6 +28,8 @@ FlowCase read_flow_case(TableReader& root) {
     c.v_inf = f.number("v_inf", c.v_inf, any);
     c.convection = f.text("convection", c.convection, {"central", "quick"});
     c.perturbation = f.number("perturbation", c.perturbation, {0.0, 10.0});
+    c.pressure_solver = f.text("pressure_solver", c.pressure_solver, {"multigrid", "direct"});
+    c.pressure_tolerance = f.number("pressure_tolerance", c.pressure_tolerance, {1e-14, 1e-2});
     f.finish();
     if (c.nu == 0.0 && std::hypot(c.u_inf, c.v_inf) == 0.0)
       throw InputError(f.where("nu") + " must be > 0 when the free stream is zero");
@@ -118,7 +127,9 @@ void write_flow_case(const FlowCase& c, toml::table& root) {
                                             {"u_inf", c.u_inf},
                                             {"v_inf", c.v_inf},
                                             {"convection", c.convection},
-                                            {"perturbation", c.perturbation}});
+                                            {"perturbation", c.perturbation},
+                                            {"pressure_solver", c.pressure_solver},
+                                            {"pressure_tolerance", c.pressure_tolerance}});
   root.insert_or_assign("domain", toml::table{{"x_min", c.x_min},
                                               {"x_max", c.x_max},
                                               {"y_min", c.y_min},

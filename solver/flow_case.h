@@ -11,6 +11,10 @@
 
 namespace wap {
 
+struct FlowCase;
+// The pressure solver a case asks for.
+PoissonOptions poisson_options(const FlowCase& c);
+
 struct FlowCase {
   // [flow]
   double re = 100.0; // Reynolds number U L / nu (used when nu = 0)
@@ -20,6 +24,10 @@ struct FlowCase {
   // Initial transverse velocity bump (amplitude) 2 units downstream of the origin, to break
   // the symmetry that otherwise delays vortex shedding for hundreds of time units.
   double perturbation = 0.0;
+  // Pressure solve: multigrid (MG-PCG, warm-started) or direct (CHOLMOD), and the
+  // multigrid's tolerance on the divergence left, relative to the largest one removed.
+  std::string pressure_solver = "multigrid";
+  double pressure_tolerance = 1e-6;
   // [domain]
   double x_min = -10, x_max = 20, y_min = -10, y_max = 10;
   bool periodic_x = false, periodic_y = false;

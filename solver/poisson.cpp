@@ -1,9 +1,12 @@
 #include "poisson.h"
 
+#include "multigrid.h"
+
 #include <Eigen/CholmodSupport>
 #include <Eigen/Sparse>
 #include <chrono>
 #include <stdexcept>
+#include <string>
 
 namespace wap {
 
@@ -12,15 +15,28 @@ struct PoissonSolver::Impl {
   std::vector<double> area; // cell areas: the symmetric form is -area * (D G)
   Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<double>> llt;
   Eigen::VectorXd b, x;
+  std::unique_ptr<Multigrid> mg;
+  std::vector<double> mg_b, mg_x; // mg_x: the last solution, the next warm start
 };
 
-PoissonSolver::PoissonSolver(const Grid& g) : impl_(std::make_unique<Impl>()) {
+PoissonSolver::PoissonSolver(const Grid& g, PoissonOptions options)
+    : impl_(std::make_unique<Impl>()), options_(options) {
   const auto t0 = std::chrono::steady_clock::now();
   Impl& m = *impl_;
   m.nx = g.nx();
   m.ny = g.ny();
   const int n = m.nx * m.ny;
   m.area.resize(n);
+  if (options_.method == PoissonMethod::multigrid) {
+    for (int j = 0; j < m.ny; ++j)
+      for (int i = 0; i < m.nx; ++i)
+        m.area[i + j * m.nx] = g.x.w[i] * g.y.w[j];
+    m.mg = std::make_unique<Multigrid>(g);
+    m.mg_b.assign(n, 0.0);
+    m.mg_x.assign(n, 0.0);
+    factor_seconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    return;
+  }
   std::vector<Eigen::Triplet<double>> trip;
   trip.reserve(5 * static_cast<std::size_t>(n));
   auto id = [&](int i, int j) { return i + j * m.nx; };
@@ -69,6 +85,16 @@ PoissonSolver::PoissonSolver(const Grid& g) : impl_(std::make_unique<Impl>()) {
 
 PoissonSolver::~PoissonSolver() = default;
 
+std::vector<double> PoissonSolver::warm_start() const {
+  return impl_->mg ? impl_->mg_x : std::vector<double>{};
+}
+
+void PoissonSolver::set_warm_start(const std::vector<double>& x) {
+  if (x.size() != impl_->mg_x.size())
+    throw std::runtime_error("pressure warm start does not match this grid");
+  impl_->mg_x = x;
+}
+
 void PoissonSolver::solve(std::vector<double>& r) {
   Impl& m = *impl_;
   const int n = m.nx * m.ny;
@@ -78,6 +104,24 @@ void PoissonSolver::solve(std::vector<double>& r) {
     total_area += m.area[k];
   }
   const double mean_source = net / total_area;
+  if (m.mg) {
+    for (int k = 0; k < n; ++k)
+      m.mg_b[k] = -(r[k] - mean_source) * m.area[k];
+    const MultigridStats st = m.mg->solve(m.mg_b, m.mg_x, options_.tolerance, options_.max_iterations);
+    last_iterations_ = st.iterations;
+    total_iterations_ += st.iterations;
+    if (!(st.residual <= options_.tolerance))
+      throw std::runtime_error("pressure Poisson: multigrid did not converge in " +
+                               std::to_string(st.iterations) + " iterations (residual " +
+                               std::to_string(st.residual) + ")");
+    double mean = 0.0;
+    for (int k = 0; k < n; ++k)
+      mean += m.mg_x[k] * m.area[k];
+    mean /= total_area;
+    for (int k = 0; k < n; ++k)
+      r[k] = m.mg_x[k] - mean;
+    return;
+  }
   for (int k = 0; k < n; ++k)
     m.b[k] = -(r[k] - mean_source) * m.area[k];
   m.x = m.llt.solve(m.b);

@@ -1,7 +1,9 @@
 #pragma once
 // The pressure Poisson equation D G phi = rhs on the cell centres of a stretched grid, with
 // homogeneous Neumann conditions on non-periodic sides. The matrix depends only on the grid,
-// so it is factored once (CHOLMOD supernodal Cholesky) and every step is a back-solve.
+// so its solver is set up once: a CHOLMOD supernodal Cholesky factor (every step is a
+// back-solve) or a multigrid hierarchy (multigrid.h; every step is MG-PCG warm-started
+// from the last solution).
 #include "grid.h"
 
 #include <memory>
@@ -9,9 +11,19 @@
 
 namespace wap {
 
+enum class PoissonMethod { direct, multigrid };
+
+struct PoissonOptions {
+  PoissonMethod method = PoissonMethod::multigrid;
+  // Multigrid: iterate until the divergence left, max |D G phi - rhs|, is below this
+  // fraction of max |rhs|.
+  double tolerance = 1e-6;
+  int max_iterations = 200;
+};
+
 class PoissonSolver {
 public:
-  explicit PoissonSolver(const Grid& grid);
+  explicit PoissonSolver(const Grid& grid, PoissonOptions options = {});
   ~PoissonSolver();
   PoissonSolver(const PoissonSolver&) = delete;
   PoissonSolver& operator=(const PoissonSolver&) = delete;
@@ -20,12 +32,23 @@ public:
   // with its mean removed. The compatible part of rhs is solved; a net source (which has no
   // Neumann solution) is removed first, uniformly.
   void solve(std::vector<double>& rhs_to_phi);
-  double factor_seconds() const { return factor_seconds_; }
+  double factor_seconds() const { return factor_seconds_; } // set-up time
+  // Multigrid: PCG iterations of the last solve and in all (0 for the direct solver).
+  int last_iterations() const { return last_iterations_; }
+  long long total_iterations() const { return total_iterations_; }
+  const PoissonOptions& options() const { return options_; }
+  // The multigrid's starting guess for the next solve (the last solution; empty for the
+  // direct solver): part of the state a checkpoint keeps, so a resumed run is bit-identical.
+  std::vector<double> warm_start() const;
+  void set_warm_start(const std::vector<double>& x);
 
 private:
   struct Impl;
   std::unique_ptr<Impl> impl_;
+  PoissonOptions options_;
   double factor_seconds_ = 0.0;
+  int last_iterations_ = 0;
+  long long total_iterations_ = 0;
 };
 
 } // namespace wap

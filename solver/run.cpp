@@ -61,6 +61,7 @@ int run_prescribed(const CaseConfig& c, const std::filesystem::path& out,
   const double u_scale = fc.u_max > 0 ? fc.u_max : 1.5 * std::max(std::hypot(U.x, U.y), 1.0);
   params.dt = fc.dt > 0 ? fc.dt : stable_dt(grid, params.nu, u_scale, fc.cfl);
   params.max_cfl = fc.max_cfl;
+  params.poisson = poisson_options(fc);
   const double U_ref = fc.reference_velocity > 0
                            ? fc.reference_velocity
                            : (std::hypot(U.x, U.y) > 0 ? std::hypot(U.x, U.y) : 1.0);

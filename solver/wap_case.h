@@ -30,6 +30,8 @@ struct WapConfig {
   double re = 1e4;
   double dx = 0.0;        // > 0 overrides the preset's spacing
   std::string convection; // empty: the preset's
+  std::string pressure_solver = "multigrid"; // multigrid | direct (see FlowCase)
+  double pressure_tolerance = 1e-6;
   double cfl = 0.3;
   double transient_periods = 1.0;
   int averaging_periods = 1;

@@ -137,6 +137,7 @@ int run_wap(const CaseConfig& c, const fs::path& out, const RunControl& control)
   fp.convection = s.flow.convection == "quick" ? Convection::quick : Convection::central;
   fp.dt = stable_dt(grid, fp.nu, s.flow.u_max, w.cfl);
   fp.max_cfl = s.flow.max_cfl;
+  fp.poisson = poisson_options(s.flow);
   const double dt = fp.dt;
   const long long total = static_cast<long long>(std::ceil(s.t_end / dt - 1e-9));
 

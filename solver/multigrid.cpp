@@ -1,0 +1,493 @@
+#include "multigrid.h"
+
+#include <Eigen/CholmodSupport>
+#include <Eigen/Sparse>
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <stdexcept>
+
+namespace wap {
+
+namespace {
+// One axis of a level: faces, centres, widths and the inverse centre distance across each
+// face (g[0] and g[n] are 0 at a wall, the wrapped distance when periodic).
+struct LevelAxis {
+  std::vector<double> f, c, w, g;
+  bool periodic = false;
+  int n() const { return static_cast<int>(c.size()); }
+};
+
+LevelAxis make_axis(std::vector<double> faces, bool periodic) {
+  LevelAxis a;
+  a.f = std::move(faces);
+  a.periodic = periodic;
+  const int n = static_cast<int>(a.f.size()) - 1;
+  a.c.resize(n);
+  a.w.resize(n);
+  for (int i = 0; i < n; ++i) {
+    a.c[i] = 0.5 * (a.f[i] + a.f[i + 1]);
+    a.w[i] = a.f[i + 1] - a.f[i];
+  }
+  a.g.assign(n + 1, 0.0);
+  for (int i = 1; i < n; ++i)
+    a.g[i] = 1.0 / (a.c[i] - a.c[i - 1]);
+  if (periodic)
+    a.g[0] = a.g[n] = 1.0 / (0.5 * (a.w[0] + a.w[n - 1]));
+  return a;
+}
+
+bool can_coarsen(const LevelAxis& a) {
+  return a.n() >= 8 && (!a.periodic || a.n() % 2 == 0);
+}
+
+// Every second face (and the last one): cells merge in pairs; with an odd count the last
+// coarse cell is a single fine cell.
+LevelAxis coarsen(const LevelAxis& a) {
+  std::vector<double> faces;
+  for (int i = 0; i <= a.n(); i += 2)
+    faces.push_back(a.f[i]);
+  if (a.n() % 2 == 1)
+    faces.push_back(a.f.back());
+  return make_axis(std::move(faces), a.periodic);
+}
+
+// Cell-centred linear interpolation from the coarse axis to each fine centre: the parent
+// and the coarse neighbour on the fine centre's side, weight t on the neighbour.
+struct Transfer {
+  std::vector<int> i0, i1;
+  std::vector<double> t;
+};
+
+Transfer transfer(const LevelAxis& fine, const LevelAxis& coarse) {
+  Transfer tr;
+  const int n = fine.n(), nc = coarse.n();
+  const double length = fine.f.back() - fine.f.front();
+  for (int i = 0; i < n; ++i) {
+    const int I = i / 2;
+    const double d = fine.c[i] - coarse.c[I];
+    int J = d < 0 ? I - 1 : I + 1;
+    double t = 0.0;
+    if (d != 0.0 && (coarse.periodic || (J >= 0 && J < nc))) {
+      double cj = coarse.c[(J + nc) % nc];
+      if (J < 0)
+        cj -= length;
+      if (J >= nc)
+        cj += length;
+      J = (J + nc) % nc;
+      t = std::abs(d) / std::abs(cj - coarse.c[I]);
+    } else {
+      J = I;
+    }
+    tr.i0.push_back(I);
+    tr.i1.push_back(J);
+    tr.t.push_back(t);
+  }
+  return tr;
+}
+} // namespace
+
+// Arrays are padded by one ghost cell on every side (periodic copies, or zeros that meet a
+// zero coupling), so the kernels need no boundary branches.
+struct Multigrid::Level {
+  LevelAxis X, Y;
+  int nx = 0, ny = 0, sx = 0;
+  std::vector<double> diag, area;  // padded
+  std::vector<double> x, b, r;     // padded
+  std::vector<double> xcp, xinv;   // Thomas factors along rows (x-lines)
+  std::vector<double> ycp, yinv;   // and along columns (y-lines)
+  Transfer tx, ty;                 // from the next coarser level to this one
+
+  std::size_t id(int i, int j) const {
+    return static_cast<std::size_t>(i + 1) + static_cast<std::size_t>(j + 1) * sx;
+  }
+
+  Level(LevelAxis ax, LevelAxis ay) : X(std::move(ax)), Y(std::move(ay)) {
+    nx = X.n();
+    ny = Y.n();
+    sx = nx + 2;
+    const std::size_t size = static_cast<std::size_t>(sx) * (ny + 2);
+    diag.assign(size, 0.0);
+    area.assign(size, 1.0);
+    x.assign(size, 0.0);
+    b.assign(size, 0.0);
+    r.assign(size, 0.0);
+    for (int j = 0; j < ny; ++j)
+      for (int i = 0; i < nx; ++i) {
+        diag[id(i, j)] = Y.w[j] * (X.g[i] + X.g[i + 1]) + X.w[i] * (Y.g[j] + Y.g[j + 1]);
+        area[id(i, j)] = X.w[i] * Y.w[j];
+      }
+    xcp.assign(size, 0.0);
+    xinv.assign(size, 0.0);
+    ycp.assign(size, 0.0);
+    yinv.assign(size, 0.0);
+    for (int j = 0; j < ny; ++j) {
+      double cp = 0.0;
+      for (int i = 0; i < nx; ++i) {
+        const double a = -Y.w[j] * X.g[i], c = -Y.w[j] * X.g[i + 1];
+        const double inv = 1.0 / (diag[id(i, j)] - (i > 0 ? a * cp : 0.0));
+        cp = c * inv;
+        xinv[id(i, j)] = inv;
+        xcp[id(i, j)] = cp;
+      }
+    }
+    for (int i = 0; i < nx; ++i) {
+      double cp = 0.0;
+      for (int j = 0; j < ny; ++j) {
+        const double a = -X.w[i] * Y.g[j], c = -X.w[i] * Y.g[j + 1];
+        const double inv = 1.0 / (diag[id(i, j)] - (j > 0 ? a * cp : 0.0));
+        cp = c * inv;
+        yinv[id(i, j)] = inv;
+        ycp[id(i, j)] = cp;
+      }
+    }
+  }
+
+  void fill_ghosts(std::vector<double>& v) const {
+    if (X.periodic)
+      for (int j = 0; j < ny; ++j) {
+        v[id(-1, j)] = v[id(nx - 1, j)];
+        v[id(nx, j)] = v[id(0, j)];
+      }
+    if (Y.periodic)
+      for (int i = 0; i < nx; ++i) {
+        v[id(i, -1)] = v[id(i, ny - 1)];
+        v[id(i, ny)] = v[id(i, 0)];
+      }
+  }
+
+  // out = in_b - A in (out = r) or out = A in when in_b is null.
+  void apply(const std::vector<double>& in, const std::vector<double>* in_b,
+             std::vector<double>& out) const {
+#pragma omp parallel for schedule(static)
+    for (int j = 0; j < ny; ++j) {
+      const double wy = Y.w[j], gs = Y.g[j], gn = Y.g[j + 1];
+      for (int i = 0; i < nx; ++i) {
+        const std::size_t k = id(i, j);
+        const double Ax = diag[k] * in[k] - wy * (X.g[i] * in[k - 1] + X.g[i + 1] * in[k + 1]) -
+                          X.w[i] * (gs * in[k - sx] + gn * in[k + sx]);
+        out[k] = in_b ? (*in_b)[k] - Ax : Ax;
+      }
+    }
+  }
+
+  // Rows of one parity solved exactly along x, the rows above and below held.
+  void xlines(int parity) {
+    fill_ghosts(x);
+#pragma omp parallel for schedule(static)
+    for (int j = parity; j < ny; j += 2) {
+      const double wy = Y.w[j], gs = Y.g[j], gn = Y.g[j + 1];
+      double prev = 0.0;
+      for (int i = 0; i < nx; ++i) {
+        const std::size_t k = id(i, j);
+        const double rhs = b[k] + X.w[i] * (gs * x[k - sx] + gn * x[k + sx]);
+        prev = (rhs + wy * X.g[i] * prev) * xinv[k];
+        x[k] = prev;
+      }
+      for (int i = nx - 2; i >= 0; --i) {
+        const std::size_t k = id(i, j);
+        x[k] -= xcp[k] * x[k + 1];
+      }
+    }
+  }
+
+  // Columns of one parity solved exactly along y; the sweep runs row by row over all the
+  // columns of a block so that memory is read in order.
+  void ylines(int parity) {
+    fill_ghosts(x);
+    const int blocks = std::max(1, std::min(64, nx / 32));
+#pragma omp parallel for schedule(static)
+    for (int blk = 0; blk < blocks; ++blk) {
+      int i0 = static_cast<int>(static_cast<long long>(nx) * blk / blocks);
+      const int i1 = static_cast<int>(static_cast<long long>(nx) * (blk + 1) / blocks);
+      if (i0 % 2 != parity)
+        ++i0;
+      for (int j = 0; j < ny; ++j) {
+        const double gs = Y.g[j];
+        for (int i = i0; i < i1; i += 2) {
+          const std::size_t k = id(i, j);
+          const double rhs = b[k] + Y.w[j] * (X.g[i] * x[k - 1] + X.g[i + 1] * x[k + 1]);
+          const double below = j > 0 ? x[k - sx] : 0.0;
+          x[k] = (rhs + X.w[i] * gs * below) * yinv[k];
+        }
+      }
+      for (int j = ny - 2; j >= 0; --j)
+        for (int i = i0; i < i1; i += 2) {
+          const std::size_t k = id(i, j);
+          x[k] -= ycp[k] * x[k + sx];
+        }
+    }
+  }
+
+  // Point Gauss-Seidel on one colour of the checkerboard (for periodic directions, where
+  // a line would need a cyclic solve).
+  void points(int colour) {
+    fill_ghosts(x);
+#pragma omp parallel for schedule(static)
+    for (int j = 0; j < ny; ++j) {
+      const double wy = Y.w[j], gs = Y.g[j], gn = Y.g[j + 1];
+      for (int i = (j + colour) % 2; i < nx; i += 2) {
+        const std::size_t k = id(i, j);
+        x[k] = (b[k] + wy * (X.g[i] * x[k - 1] + X.g[i + 1] * x[k + 1]) +
+                X.w[i] * (gs * x[k - sx] + gn * x[k + sx])) /
+               diag[k];
+      }
+    }
+  }
+
+  // The sweeps of one smoothing step; `reverse` runs them backwards (the adjoint).
+  void smooth(bool reverse) {
+    auto xdir = [&](int first) {
+      if (X.periodic)
+        points(first);
+      else
+        xlines(first);
+    };
+    auto ydir = [&](int first) {
+      if (Y.periodic)
+        points(first);
+      else
+        ylines(first);
+    };
+    if (!reverse) {
+      xdir(0);
+      xdir(1);
+      ydir(0);
+      ydir(1);
+    } else {
+      ydir(1);
+      ydir(0);
+      xdir(1);
+      xdir(0);
+    }
+  }
+};
+
+struct Multigrid::Coarsest {
+  Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<double>> llt;
+  Eigen::VectorXd b, x;
+};
+
+Multigrid::Multigrid(const Grid& g) {
+  if (g.nx() < 4 || g.ny() < 4)
+    throw std::invalid_argument("multigrid needs at least 4 cells along each axis");
+  LevelAxis X = make_axis(g.x.xf, g.periodic_x), Y = make_axis(g.y.xf, g.periodic_y);
+  levels_.push_back(std::make_unique<Level>(X, Y));
+  while (can_coarsen(levels_.back()->X) && can_coarsen(levels_.back()->Y) &&
+         static_cast<long long>(levels_.back()->nx) * levels_.back()->ny > 2048) {
+    Level& fine = *levels_.back();
+    auto coarse = std::make_unique<Level>(coarsen(fine.X), coarsen(fine.Y));
+    fine.tx = transfer(fine.X, coarse->X);
+    fine.ty = transfer(fine.Y, coarse->Y);
+    levels_.push_back(std::move(coarse));
+  }
+  // The coarsest matrix, pinned at one cell so that it is definite (its right-hand sides
+  // are compatible: restriction preserves the zero sum).
+  const Level& c = *levels_.back();
+  const int n = c.nx * c.ny;
+  std::vector<Eigen::Triplet<double>> trip;
+  auto cell = [&](int i, int j) { return ((i + c.nx) % c.nx) + ((j + c.ny) % c.ny) * c.nx; };
+  for (int j = 0; j < c.ny; ++j)
+    for (int i = 0; i < c.nx; ++i) {
+      const int k = cell(i, j);
+      trip.emplace_back(k, k, c.diag[c.id(i, j)] + (k == 0 ? 1.0 : 0.0));
+      if (c.X.g[i] > 0)
+        trip.emplace_back(k, cell(i - 1, j), -c.Y.w[j] * c.X.g[i]);
+      if (c.X.g[i + 1] > 0)
+        trip.emplace_back(k, cell(i + 1, j), -c.Y.w[j] * c.X.g[i + 1]);
+      if (c.Y.g[j] > 0)
+        trip.emplace_back(k, cell(i, j - 1), -c.X.w[i] * c.Y.g[j]);
+      if (c.Y.g[j + 1] > 0)
+        trip.emplace_back(k, cell(i, j + 1), -c.X.w[i] * c.Y.g[j + 1]);
+    }
+  Eigen::SparseMatrix<double> A(n, n);
+  A.setFromTriplets(trip.begin(), trip.end()); // duplicates (2-cell periodic axes) add up
+  coarsest_ = std::make_unique<Coarsest>();
+  coarsest_->llt.compute(A);
+  if (coarsest_->llt.info() != Eigen::Success)
+    throw std::runtime_error("multigrid: the coarsest matrix could not be factored");
+  coarsest_->b.resize(n);
+  coarsest_->x.resize(n);
+  const std::size_t size = levels_[0]->x.size();
+  r_.assign(size, 0.0);
+  z_.assign(size, 0.0);
+  p_.assign(size, 0.0);
+  q_.assign(size, 0.0);
+}
+
+Multigrid::~Multigrid() = default;
+
+int Multigrid::levels() const {
+  return static_cast<int>(levels_.size());
+}
+
+void Multigrid::apply(const std::vector<double>& x, std::vector<double>& y) const {
+  const Level& L = *levels_[0];
+  std::vector<double> in(L.x.size(), 0.0), out(L.x.size(), 0.0);
+  for (int j = 0; j < L.ny; ++j)
+    for (int i = 0; i < L.nx; ++i)
+      in[L.id(i, j)] = x[i + static_cast<std::size_t>(j) * L.nx];
+  L.fill_ghosts(in);
+  L.apply(in, nullptr, out);
+  y.resize(x.size());
+  for (int j = 0; j < L.ny; ++j)
+    for (int i = 0; i < L.nx; ++i)
+      y[i + static_cast<std::size_t>(j) * L.nx] = out[L.id(i, j)];
+}
+
+// x = V-cycle(b) on level l, from x = 0.
+void Multigrid::vcycle(std::size_t l) {
+  Level& L = *levels_[l];
+  if (l + 1 == levels_.size()) {
+    Coarsest& c = *coarsest_;
+    for (int j = 0; j < L.ny; ++j)
+      for (int i = 0; i < L.nx; ++i)
+        c.b[i + j * L.nx] = L.b[L.id(i, j)];
+    c.x = c.llt.solve(c.b);
+    for (int j = 0; j < L.ny; ++j)
+      for (int i = 0; i < L.nx; ++i)
+        L.x[L.id(i, j)] = c.x[i + j * L.nx];
+    return;
+  }
+  std::fill(L.x.begin(), L.x.end(), 0.0);
+  L.smooth(false);
+  L.fill_ghosts(L.x);
+  L.apply(L.x, &L.b, L.r);
+  // Restriction: the transpose of the interpolation, gathered per coarse row so that
+  // threads never write the same coarse cell.
+  Level& C = *levels_[l + 1];
+#pragma omp parallel for schedule(static)
+  for (int J = 0; J < C.ny; ++J) {
+    double* out = C.b.data() + C.id(0, J);
+    std::fill(out, out + C.nx, 0.0);
+    int rows[4], nrows = 0;
+    for (int j = 2 * J - 1; j <= 2 * J + 2; ++j) {
+      const int jj = L.Y.periodic ? (j + L.ny) % L.ny : j;
+      if (jj < 0 || jj >= L.ny || std::find(rows, rows + nrows, jj) != rows + nrows)
+        continue;
+      rows[nrows++] = jj;
+    }
+    for (int k = 0; k < nrows; ++k) {
+      const int j = rows[k];
+      const double wj = (L.ty.i0[j] == J ? 1.0 - L.ty.t[j] : 0.0) + (L.ty.i1[j] == J ? L.ty.t[j] : 0.0);
+      if (wj == 0.0)
+        continue;
+      const double* r = L.r.data() + L.id(0, j);
+      for (int i = 0; i < L.nx; ++i) {
+        const double v = wj * r[i];
+        out[L.tx.i0[i]] += (1.0 - L.tx.t[i]) * v;
+        out[L.tx.i1[i]] += L.tx.t[i] * v;
+      }
+    }
+  }
+  vcycle(l + 1);
+  // Prolongation: x += P x_coarse.
+#pragma omp parallel for schedule(static)
+  for (int j = 0; j < L.ny; ++j) {
+    const double tj = L.ty.t[j];
+    const double* c0 = C.x.data() + C.id(0, L.ty.i0[j]);
+    const double* c1 = C.x.data() + C.id(0, L.ty.i1[j]);
+    double* x = L.x.data() + L.id(0, j);
+    for (int i = 0; i < L.nx; ++i) {
+      const int a = L.tx.i0[i], b = L.tx.i1[i];
+      const double ti = L.tx.t[i];
+      x[i] += (1.0 - tj) * ((1.0 - ti) * c0[a] + ti * c0[b]) + tj * ((1.0 - ti) * c1[a] + ti * c1[b]);
+    }
+  }
+  L.smooth(true);
+}
+
+MultigridStats Multigrid::solve(const std::vector<double>& b, std::vector<double>& x,
+                                double tolerance, int max_iterations) {
+  Level& L = *levels_[0];
+  const int nx = L.nx, ny = L.ny;
+  auto cell = [&](int i, int j) { return i + static_cast<std::size_t>(j) * nx; };
+  // Work in the padded layout: x in p_ (temporarily), r in L.b (the V-cycle's input), z in
+  // L.x (its output).
+  std::vector<double>& r = L.b;
+  std::vector<double>& z = L.x;
+  std::vector<double>& xs = z_;
+  double bmax = 0.0;
+  for (int j = 0; j < ny; ++j)
+    for (int i = 0; i < nx; ++i) {
+      xs[L.id(i, j)] = x[cell(i, j)];
+      r_[L.id(i, j)] = b[cell(i, j)];
+      bmax = std::max(bmax, std::abs(b[cell(i, j)]) / L.area[L.id(i, j)]);
+    }
+  L.fill_ghosts(xs);
+  L.apply(xs, &r_, r);
+  auto residual_max = [&] {
+    double m = 0.0;
+#pragma omp parallel for reduction(max : m) schedule(static)
+    for (int j = 0; j < ny; ++j)
+      for (int i = 0; i < nx; ++i)
+        m = std::max(m, std::abs(r[L.id(i, j)]) / L.area[L.id(i, j)]);
+    return m;
+  };
+  auto dot = [&](const std::vector<double>& a, const std::vector<double>& c) {
+    double s = 0.0;
+#pragma omp parallel for reduction(+ : s) schedule(static)
+    for (int j = 0; j < ny; ++j)
+      for (int i = 0; i < nx; ++i)
+        s += a[L.id(i, j)] * c[L.id(i, j)];
+    return s;
+  };
+  // The preconditioned residual without its constant part (the null space of A).
+  auto precondition = [&] {
+    vcycle(0);
+    double mean = 0.0;
+    for (int j = 0; j < ny; ++j)
+      for (int i = 0; i < nx; ++i)
+        mean += z[L.id(i, j)];
+    mean /= static_cast<double>(nx) * ny;
+    for (int j = 0; j < ny; ++j)
+      for (int i = 0; i < nx; ++i)
+        z[L.id(i, j)] -= mean;
+  };
+  MultigridStats st;
+  double res = residual_max();
+  if (std::getenv("WAP_MG_DEBUG"))
+    std::fprintf(stderr, "mg start %.3e\n", res / bmax);
+  const double target = tolerance * bmax;
+  if (res > target) {
+    precondition();
+    p_ = z;
+    double rz = dot(r, z);
+    while (st.iterations < max_iterations) {
+      L.fill_ghosts(p_);
+      L.apply(p_, nullptr, q_);
+      const double alpha = rz / dot(p_, q_);
+#pragma omp parallel for schedule(static)
+      for (int j = 0; j < ny; ++j)
+        for (int i = 0; i < nx; ++i) {
+          const std::size_t k = L.id(i, j);
+          xs[k] += alpha * p_[k];
+          r[k] -= alpha * q_[k];
+        }
+      ++st.iterations;
+      res = residual_max();
+      if (std::getenv("WAP_MG_DEBUG"))
+        std::fprintf(stderr, "  it %d %.3e\n", st.iterations, res / bmax);
+      if (res <= target)
+        break;
+      precondition();
+      const double rz_new = dot(r, z);
+      const double beta = rz_new / rz;
+      rz = rz_new;
+#pragma omp parallel for schedule(static)
+      for (int j = 0; j < ny; ++j)
+        for (int i = 0; i < nx; ++i) {
+          const std::size_t k = L.id(i, j);
+          p_[k] = z[k] + beta * p_[k];
+        }
+    }
+  }
+  for (int j = 0; j < ny; ++j)
+    for (int i = 0; i < nx; ++i)
+      x[cell(i, j)] = xs[L.id(i, j)];
+  st.residual = bmax > 0 ? res / bmax : 0.0;
+  return st;
+}
+
+} // namespace wap
