@@ -21,6 +21,8 @@ struct BenchOptions {
   int steps = 20, warmup = 5, samples = 3, threads = 0;
   bool json = false;
   std::string convection = "quick";
+  std::string pressure = "multigrid";
+  double pressure_tolerance = PoissonOptions{}.tolerance;
   bool render = false;
 };
 
@@ -92,6 +94,13 @@ Action add_bench(CLI::App& app) {
   cmd->add_option("--convection", o->convection, "central or quick")
       ->check(CLI::IsMember({"central", "quick"}))
       ->capture_default_str();
+  cmd->add_option("--pressure", o->pressure, "Pressure solver: multigrid or direct (CHOLMOD)")
+      ->check(CLI::IsMember({"multigrid", "direct"}))
+      ->capture_default_str();
+  cmd->add_option("--pressure-tolerance", o->pressure_tolerance,
+                  "Multigrid tolerance on the divergence left, relative to the largest removed")
+      ->check(CLI::Range(1e-14, 1e-2))
+      ->capture_default_str();
   cmd->add_flag("--render", o->render, "Time the vorticity renderer (frames/s) instead of the solver");
   cmd->add_flag("--json", o->json,
                 "Print JSON: cells, steps, threads, ns_per_cell_step, breakdown");
@@ -112,6 +121,8 @@ Action add_bench(CLI::App& app) {
     p.dt = stable_dt(g, p.nu, 2.0, 0.3);
     p.max_cfl = 5.0;
     p.convection = o->convection == "quick" ? Convection::quick : Convection::central;
+    p.poisson.method = o->pressure == "direct" ? PoissonMethod::direct : PoissonMethod::multigrid;
+    p.poisson.tolerance = o->pressure_tolerance;
     auto foil = make_ellipse(0.5, 0.04, {0.4, 0.0});
     FlowSolver s(g, p, foil.get());
     // The foil starts from rest (1 - cos profiles): an impulsive start at incidence puts a
@@ -165,6 +176,8 @@ Action add_bench(CLI::App& app) {
                        {"samples", o->samples},
                        {"threads", threads},
                        {"convection", o->convection},
+                       {"pressure", o->pressure},
+                       {"pressure_tolerance", o->pressure_tolerance},
                        {"ns_per_cell_step", ns},
                        {"breakdown_ns_per_cell_step",
                         {{"advection_diffusion", best_split.rhs * per},

@@ -9,6 +9,7 @@ add_library(wap_solver STATIC
   grid.cpp
   immersed_boundary.cpp
   pitch.cpp
+  motion_path.cpp
   multigrid.cpp
   poisson.cpp
   run.cpp

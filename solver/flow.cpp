@@ -98,6 +98,10 @@ void FlowSolver::set_velocity(const std::function<Vec2(double, double)>& f) {
   fill_ghosts(u_, v_, t_);
 }
 
+double FlowSolver::side_normal_velocity(double t) const {
+  return params_.y_sides == FlowParams::Sides::free_stream ? params_.freestream(t).y : 0.0;
+}
+
 void FlowSolver::fill_ghosts(Field& u, Field& v, double t) const {
   const int nx = grid_.nx(), ny = grid_.ny();
   const Vec2 U = params_.freestream(t);
@@ -141,15 +145,21 @@ void FlowSolver::fill_ghosts(Field& u, Field& v, double t) const {
       v(i, ny + 1) = v(i, 1);
     }
   } else {
+    // Ghost u mirrors about the side: u_ghost = 2 u_side - u (Dirichlet) or u (slip).
+    using Sides = FlowParams::Sides;
+    const Sides sides = params_.y_sides;
+    const double u_side = sides == Sides::free_stream ? U.x : 0.0;
+    const double mirror = sides == Sides::slip ? 1.0 : -1.0;
+    const double v_side = side_normal_velocity(t);
     for (int i = -2; i <= nx + 1; ++i) {
-      u(i, -1) = 2.0 * U.x - u(i, 0);
+      u(i, -1) = (sides == Sides::slip ? 0.0 : 2.0 * u_side) + mirror * u(i, 0);
       u(i, -2) = u(i, -1);
-      u(i, ny) = 2.0 * U.x - u(i, ny - 1);
+      u(i, ny) = (sides == Sides::slip ? 0.0 : 2.0 * u_side) + mirror * u(i, ny - 1);
       u(i, ny + 1) = u(i, ny);
     }
     for (int i = -2; i <= nx; ++i) {
-      v(i, 0) = U.y;
-      v(i, ny) = U.y;
+      v(i, 0) = v_side;
+      v(i, ny) = v_side;
       v(i, -1) = 2.0 * v(i, 0) - v(i, 1);
       v(i, -2) = v(i, -1);
       v(i, ny + 1) = 2.0 * v(i, ny) - v(i, ny - 1);
@@ -245,7 +255,7 @@ StepStats FlowSolver::step(const Pose& pose) {
   }
   if (!grid_.periodic_y)
     for (int i = 0; i < nx; ++i)
-      vs_(i, 0) = vs_(i, ny) = U.y;
+      vs_(i, 0) = vs_(i, ny) = side_normal_velocity(t_new);
   timing_.rhs += seconds_since(t0);
   t0 = Clock::now();
   if (ib_) {

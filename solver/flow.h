@@ -31,6 +31,9 @@ struct FlowParams {
   double dt = 1e-3;
   double max_cfl = 2.0; // a step above this is divergence
   PoissonOptions poisson;
+  // The bottom and top sides when not periodic: the free stream (u, v given), no-slip walls
+  // at rest (u = v = 0), or slip walls (du/dy = 0, v = 0).
+  enum class Sides { free_stream, no_slip, slip } y_sides = Sides::free_stream;
 };
 
 // A time step inside the stability limits of the explicit scheme: convective CFL `cfl` for
@@ -87,6 +90,7 @@ public:
 
 private:
   void fill_ghosts(Field& u, Field& v, double t) const;
+  double side_normal_velocity(double t) const; // v on the bottom and top sides
   void momentum_rhs(Field& Hu, Field& Hv) const;
   double face_value(double ut, double um, double uc, double up, double upp) const;
 

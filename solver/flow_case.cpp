@@ -9,6 +9,14 @@
 
 namespace wap {
 
+FlowParams::Sides y_sides(const FlowCase& c) {
+  if (c.y_sides == "no_slip")
+    return FlowParams::Sides::no_slip;
+  if (c.y_sides == "slip")
+    return FlowParams::Sides::slip;
+  return FlowParams::Sides::free_stream;
+}
+
 PoissonOptions poisson_options(const FlowCase& c) {
   PoissonOptions o;
   o.method = c.pressure_solver == "direct" ? PoissonMethod::direct : PoissonMethod::multigrid;
@@ -42,6 +50,7 @@ FlowCase read_flow_case(TableReader& root) {
     c.y_max = d.number("y_max", c.y_max, any);
     c.periodic_x = d.boolean("periodic_x", c.periodic_x);
     c.periodic_y = d.boolean("periodic_y", c.periodic_y);
+    c.y_sides = d.text("y_sides", c.y_sides, {"free_stream", "no_slip", "slip"});
     d.finish();
     if (!(c.x_max > c.x_min))
       throw InputError(d.where("x_max") + " must be > domain.x_min");
@@ -84,7 +93,17 @@ FlowCase read_flow_case(TableReader& root) {
   }
   {
     TableReader m = root.section("motion");
-    c.motion = m.text("kind", c.motion, {"fixed", "harmonic", "translate"});
+    c.motion = m.text("kind", c.motion, {"fixed", "harmonic", "translate", "table"});
+    c.motion_file = m.text("file", c.motion_file);
+    if (c.motion == "table") {
+      if (c.motion_file.empty())
+        throw InputError(m.where("file") + " is needed for kind = 'table' (rows 't x y angle')");
+      std::filesystem::path file = c.motion_file;
+      if (file.is_relative())
+        file = std::filesystem::absolute(std::filesystem::path(m.file()).parent_path() / file);
+      c.motion_file = file.lexically_normal().string();
+      c.path = std::make_shared<const MotionPath>(MotionPath::from_file(c.motion_file));
+    }
     c.x0 = m.number("x0", c.x0, any);
     c.y0 = m.number("y0", c.y0, any);
     c.angle0 = m.number("angle0", c.angle0, {-7.0, 7.0});
@@ -109,6 +128,10 @@ FlowCase read_flow_case(TableReader& root) {
     c.t_end = t.number("t_end", c.t_end, {0.0, 1e7});
     c.max_cfl = t.number("max_cfl", c.max_cfl, {0.01, 100.0});
     t.finish();
+    if (c.path && c.t_end > c.path->t_last() + 1e-12)
+      throw InputError(t.where("t_end") + " = " + std::to_string(c.t_end) +
+                       " is beyond the motion file's last time " +
+                       std::to_string(c.path->t_last()) + " (" + c.motion_file + ")");
   }
   {
     TableReader o = root.section("output");
@@ -135,7 +158,8 @@ void write_flow_case(const FlowCase& c, toml::table& root) {
                                               {"y_min", c.y_min},
                                               {"y_max", c.y_max},
                                               {"periodic_x", c.periodic_x},
-                                              {"periodic_y", c.periodic_y}});
+                                              {"periodic_y", c.periodic_y},
+                                              {"y_sides", c.y_sides}});
   root.insert_or_assign("grid", toml::table{{"box_x_min", c.box_x_min},
                                             {"box_x_max", c.box_x_max},
                                             {"box_y_min", c.box_y_min},
@@ -149,6 +173,7 @@ void write_flow_case(const FlowCase& c, toml::table& root) {
                                             {"pivot", c.pivot},
                                             {"polygon_file", c.polygon_file}});
   root.insert_or_assign("motion", toml::table{{"kind", c.motion},
+                                              {"file", c.motion_file},
                                               {"x0", c.x0},
                                               {"y0", c.y0},
                                               {"angle0", c.angle0},
@@ -216,7 +241,15 @@ Pose prescribed_pose(const FlowCase& c, double t) {
   Pose p;
   p.position = {c.x0, c.y0};
   p.angle = c.angle0;
-  if (c.motion == "translate") {
+  if (c.motion == "table" && c.path) {
+    const Pose q = c.path->at(t);
+    p.position = p.position + q.position;
+    p.angle += q.angle;
+    p.velocity = q.velocity;
+    p.omega = q.omega;
+    p.acceleration = q.acceleration;
+    p.alpha = q.alpha;
+  } else if (c.motion == "translate") {
     p.position = p.position + t * Vec2{c.vx, c.vy};
     p.velocity = {c.vx, c.vy};
   } else if (c.motion == "harmonic") {

@@ -5,6 +5,7 @@
 #include "config_reader.h"
 #include "flow.h"
 #include "grid.h"
+#include "motion_path.h"
 
 #include <memory>
 #include <string>
@@ -14,6 +15,7 @@ namespace wap {
 struct FlowCase;
 // The pressure solver a case asks for.
 PoissonOptions poisson_options(const FlowCase& c);
+FlowParams::Sides y_sides(const FlowCase& c);
 
 struct FlowCase {
   // [flow]
@@ -31,6 +33,7 @@ struct FlowCase {
   // [domain]
   double x_min = -10, x_max = 20, y_min = -10, y_max = 10;
   bool periodic_x = false, periodic_y = false;
+  std::string y_sides = "free_stream"; // free_stream | no_slip | slip (when not periodic_y)
   // [grid]
   double box_x_min = -1, box_x_max = 3, box_y_min = -1, box_y_max = 1;
   double dx = 0.05, stretch = 1.05;
@@ -40,7 +43,11 @@ struct FlowCase {
   double chord = 1.0, thickness = 0.08, pivot = 0.1; // ellipse: pivot from the leading edge
   std::string polygon_file;                          // polygon: "x y" per line, body frame
   // [motion]
-  std::string motion = "fixed"; // fixed | harmonic | translate
+  std::string motion = "fixed"; // fixed | harmonic | translate | table
+  // table: "t x y angle" rows (see motion_path.h), added to x0, y0, angle0; the path as
+  // given and as resolved (absolute), and its splines.
+  std::string motion_file;
+  std::shared_ptr<const MotionPath> path;
   double x0 = 0, y0 = 0, angle0 = 0;
   double vx = 0, vy = 0; // translate
   double x_amp = 0, x_freq = 0, x_phase = 0, y_amp = 0, y_freq = 0, y_phase = 0;

@@ -95,8 +95,9 @@ struct Multigrid::Level {
   int nx = 0, ny = 0, sx = 0;
   std::vector<double> diag, area;  // padded
   std::vector<double> x, b, r;     // padded
-  std::vector<double> xcp, xinv;   // Thomas factors along rows (x-lines)
-  std::vector<double> ycp, yinv;   // and along columns (y-lines)
+  // Thomas factors along rows (x-lines) and columns (y-lines), in single precision: they
+  // only shape the preconditioner, and half the bytes is most of a smoother's cost.
+  std::vector<float> xcp, xinv, ycp, yinv;
   Transfer tx, ty;                 // from the next coarser level to this one
 
   std::size_t id(int i, int j) const {
@@ -118,18 +119,18 @@ struct Multigrid::Level {
         diag[id(i, j)] = Y.w[j] * (X.g[i] + X.g[i + 1]) + X.w[i] * (Y.g[j] + Y.g[j + 1]);
         area[id(i, j)] = X.w[i] * Y.w[j];
       }
-    xcp.assign(size, 0.0);
-    xinv.assign(size, 0.0);
-    ycp.assign(size, 0.0);
-    yinv.assign(size, 0.0);
+    xcp.assign(size, 0.0f);
+    xinv.assign(size, 0.0f);
+    ycp.assign(size, 0.0f);
+    yinv.assign(size, 0.0f);
     for (int j = 0; j < ny; ++j) {
       double cp = 0.0;
       for (int i = 0; i < nx; ++i) {
         const double a = -Y.w[j] * X.g[i], c = -Y.w[j] * X.g[i + 1];
         const double inv = 1.0 / (diag[id(i, j)] - (i > 0 ? a * cp : 0.0));
         cp = c * inv;
-        xinv[id(i, j)] = inv;
-        xcp[id(i, j)] = cp;
+        xinv[id(i, j)] = static_cast<float>(inv);
+        xcp[id(i, j)] = static_cast<float>(cp);
       }
     }
     for (int i = 0; i < nx; ++i) {
@@ -138,8 +139,8 @@ struct Multigrid::Level {
         const double a = -X.w[i] * Y.g[j], c = -X.w[i] * Y.g[j + 1];
         const double inv = 1.0 / (diag[id(i, j)] - (j > 0 ? a * cp : 0.0));
         cp = c * inv;
-        yinv[id(i, j)] = inv;
-        ycp[id(i, j)] = cp;
+        yinv[id(i, j)] = static_cast<float>(inv);
+        ycp[id(i, j)] = static_cast<float>(cp);
       }
     }
   }
@@ -172,22 +173,60 @@ struct Multigrid::Level {
     }
   }
 
-  // Rows of one parity solved exactly along x, the rows above and below held.
-  void xlines(int parity) {
-    fill_ghosts(x);
-#pragma omp parallel for schedule(static)
-    for (int j = parity; j < ny; j += 2) {
-      const double wy = Y.w[j], gs = Y.g[j], gn = Y.g[j + 1];
-      double prev = 0.0;
-      for (int i = 0; i < nx; ++i) {
-        const std::size_t k = id(i, j);
-        const double rhs = b[k] + X.w[i] * (gs * x[k - sx] + gn * x[k + sx]);
-        prev = (rhs + wy * X.g[i] * prev) * xinv[k];
-        x[k] = prev;
+  // Rows of one parity solved exactly along x, the rows above and below held. The Thomas
+  // recurrences are chains of dependent multiplies, so G rows advance together to give
+  // the core independent work.
+  // zero_rest: the rows not being solved hold zeros (the first sweep from x = 0), so they
+  // are not read.
+  template <int G, bool zero_rest>
+  void xline_group(const int* rows) {
+    std::size_t k0[G];
+    double wy[G], gs[G], gn[G], prev[G];
+    for (int q = 0; q < G; ++q) {
+      k0[q] = id(0, rows[q]);
+      wy[q] = Y.w[rows[q]];
+      gs[q] = Y.g[rows[q]];
+      gn[q] = Y.g[rows[q] + 1];
+      prev[q] = 0.0;
+    }
+    for (int i = 0; i < nx; ++i) {
+      const double wx = X.w[i], gx = X.g[i];
+      for (int q = 0; q < G; ++q) {
+        const std::size_t k = k0[q] + i;
+        const double rhs = zero_rest ? b[k] : b[k] + wx * (gs[q] * x[k - sx] + gn[q] * x[k + sx]);
+        prev[q] = (rhs + wy[q] * gx * prev[q]) * xinv[k];
+        x[k] = prev[q];
       }
-      for (int i = nx - 2; i >= 0; --i) {
-        const std::size_t k = id(i, j);
+    }
+    for (int i = nx - 2; i >= 0; --i)
+      for (int q = 0; q < G; ++q) {
+        const std::size_t k = k0[q] + i;
         x[k] -= xcp[k] * x[k + 1];
+      }
+  }
+
+  void xlines(int parity, bool zero_rest = false) {
+    fill_ghosts(x);
+    constexpr int G = 4;
+    const int nrows = (ny - parity + 1) / 2; // rows parity, parity + 2, ...
+    const int groups = (nrows + G - 1) / G;
+#pragma omp parallel for schedule(static)
+    for (int grp = 0; grp < groups; ++grp) {
+      int rows[G];
+      int m = 0;
+      for (int q = 0; q < G && grp * G + q < nrows; ++q)
+        rows[m++] = parity + 2 * (grp * G + q);
+      if (zero_rest) {
+        if (m == G)
+          xline_group<G, true>(rows);
+        else
+          for (int q = 0; q < m; ++q)
+            xline_group<1, true>(rows + q);
+      } else if (m == G) {
+        xline_group<G, false>(rows);
+      } else {
+        for (int q = 0; q < m; ++q)
+          xline_group<1, false>(rows + q);
       }
     }
   }
@@ -237,12 +276,17 @@ struct Multigrid::Level {
   }
 
   // The sweeps of one smoothing step; `reverse` runs them backwards (the adjoint).
-  void smooth(bool reverse) {
+  // from_zero: x is taken as 0 on entry (whatever it holds).
+  void smooth(bool reverse, bool from_zero = false) {
+    if (from_zero && X.periodic)
+      std::fill(x.begin(), x.end(), 0.0);
+    bool zero = from_zero && !X.periodic; // the first x-line sweep reads no other rows
     auto xdir = [&](int first) {
       if (X.periodic)
         points(first);
       else
-        xlines(first);
+        xlines(first, zero);
+      zero = false;
     };
     auto ydir = [&](int first) {
       if (Y.periodic)
@@ -350,8 +394,7 @@ void Multigrid::vcycle(std::size_t l) {
         L.x[L.id(i, j)] = c.x[i + j * L.nx];
     return;
   }
-  std::fill(L.x.begin(), L.x.end(), 0.0);
-  L.smooth(false);
+  L.smooth(false, true);
   L.fill_ghosts(L.x);
   L.apply(L.x, &L.b, L.r);
   // Restriction: the transpose of the interpolation, gathered per coarse row so that

@@ -62,6 +62,7 @@ int run_prescribed(const CaseConfig& c, const std::filesystem::path& out,
   params.dt = fc.dt > 0 ? fc.dt : stable_dt(grid, params.nu, u_scale, fc.cfl);
   params.max_cfl = fc.max_cfl;
   params.poisson = poisson_options(fc);
+  params.y_sides = y_sides(fc);
   const double U_ref = fc.reference_velocity > 0
                            ? fc.reference_velocity
                            : (std::hypot(U.x, U.y) > 0 ? std::hypot(U.x, U.y) : 1.0);

@@ -10,6 +10,7 @@ set(WAP_TEST_SOURCES
   test_heave.cpp
   test_lev_model.cpp
   test_metrics.cpp
+  test_motion_path.cpp
   test_multigrid.cpp
   test_pitch.cpp
   test_poisson.cpp

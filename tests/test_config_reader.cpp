@@ -3,6 +3,7 @@
 #include "error.h"
 
 #include <filesystem>
+#include <fstream>
 #include <gtest/gtest.h>
 
 using namespace wap;
@@ -67,4 +68,29 @@ TEST(ConfigReader, EditDistance) {
   EXPECT_EQ(edit_distance("kitten", "sitting"), 3u);
   EXPECT_EQ(nearest_key("gama_wind", {"gamma_wind", "hs_wind"}), "gamma_wind");
   EXPECT_EQ(nearest_key("zzzzzzzz", {"hs"}), "");
+}
+
+TEST(ConfigReader, MotionTableIsReadAgainstTheCaseFolder) {
+  const auto dir = std::filesystem::temp_directory_path() / "wap_motion_case";
+  std::filesystem::create_directories(dir);
+  {
+    std::ofstream f(dir / "path.txt");
+    for (int k = 0; k <= 10; ++k)
+      f << k << " 0 " << 0.1 * k << " 0\n";
+  }
+  const std::string flow = "[flow]\nre = 100\n[body]\nshape = 'circle'\n[motion]\nkind = 'table'\n";
+  const CaseConfig c =
+      parse_case(flow + "file = 'path.txt'\n[time]\nt_end = 10.0\n", (dir / "c.toml").string());
+  ASSERT_TRUE(c.flow && c.flow->path);
+  EXPECT_NEAR(prescribed_pose(*c.flow, 2.5).position.y, 0.25, 1e-12);
+  EXPECT_EQ(c.flow->motion_file, (dir / "path.txt").string()); // resolved, absolute
+  std::string e;
+  try {
+    parse_case(flow + "file = 'path.txt'\n[time]\nt_end = 12.0\n", (dir / "c.toml").string());
+  } catch (const InputError& err) {
+    e = err.what();
+  }
+  EXPECT_NE(e.find("time.t_end = 12"), std::string::npos) << e;
+  EXPECT_NE(e.find("beyond the motion file's last time 10"), std::string::npos) << e;
+  EXPECT_NE(error_of(flow).find("motion.file is needed"), std::string::npos) << error_of(flow);
 }

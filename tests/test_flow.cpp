@@ -1,6 +1,7 @@
 #include "flow.h"
 
 #include <cmath>
+#include <cstdio>
 #include <gtest/gtest.h>
 #include <memory>
 
@@ -84,4 +85,43 @@ TEST(TaylorGreen, ProjectionLeavesNoDivergence) {
   for (int k = 0; k < 10; ++k)
     st = s->step(Pose{});
   EXPECT_LT(st.max_divergence, 1e-9);
+}
+
+namespace {
+// A channel of height 1 between walls, uniform inflow U = 1, Re = U H / nu = 20: the flow
+// develops (entry length ~0.05 Re H = 1) into plane Poiseuille flow, u = 1.5 (1 - 4 y^2),
+// with dp/dx = -12 nu U / H^2.
+std::unique_ptr<FlowSolver> channel(FlowParams::Sides sides, int n_across) {
+  Grid g;
+  g.x = uniform_axis(0.0, 12.0, 12 * n_across);
+  g.y = uniform_axis(-0.5, 0.5, n_across);
+  FlowParams p;
+  p.nu = 0.05;
+  p.y_sides = sides;
+  p.dt = stable_dt(g, p.nu, 1.6, 0.3);
+  return std::make_unique<FlowSolver>(g, p, nullptr);
+}
+} // namespace
+
+TEST(Walls, DevelopingChannelFlowBecomesPoiseuille) {
+  auto s = channel(FlowParams::Sides::no_slip, 24);
+  s->set_velocity([](double, double) { return Vec2{1.0, 0.0}; });
+  while (s->time() < 20.0)
+    s->step(Pose{});
+  EXPECT_NEAR(s->velocity_at({9.0, 0.0}).x, 1.5, 0.015);
+  EXPECT_NEAR(s->velocity_at({9.0, 0.25}).x, 1.125, 0.015);
+  EXPECT_NEAR(s->velocity_at({9.0, 0.0}).y, 0.0, 1e-3);
+  const double dpdx = (s->pressure_at({9.5, 0.0}) - s->pressure_at({7.5, 0.0})) / 2.0;
+  std::printf("channel, 24 cells across: u(0) %.4f, u(0.25) %.4f, dp/dx %.4f\n",
+              s->velocity_at({9.0, 0.0}).x, s->velocity_at({9.0, 0.25}).x, dpdx);
+  EXPECT_NEAR(dpdx, -12 * 0.05, 0.02 * 0.6);
+}
+
+TEST(Walls, SlipWallsKeepAUniformStream) {
+  auto s = channel(FlowParams::Sides::slip, 12);
+  s->set_velocity([](double, double) { return Vec2{1.0, 0.0}; });
+  for (int k = 0; k < 200; ++k)
+    s->step(Pose{});
+  for (double y : {-0.45, 0.0, 0.45})
+    EXPECT_NEAR(s->velocity_at({6.0, y}).x, 1.0, 1e-6) << y;
 }
