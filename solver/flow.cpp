@@ -315,6 +315,45 @@ StepStats FlowSolver::step(const Pose& pose) {
   for (int j = vlat_.j_lo; j < vlat_.j_hi; ++j)
     for (int i = vlat_.i_lo; i < vlat_.i_hi; ++i)
       v_(i, j) -= dt * (P(i, j) - P(i, j - 1)) / (YC(j) - YC(j - 1));
+  // Iterated direct forcing: the projection moves the velocity at the forcing nodes by
+  // dt grad p, a slip error of O(dt). Each correction re-imposes the body's velocity and
+  // projects again with a pressure increment phi (p += phi), converging towards a field
+  // that is both divergence-free and on the body's velocity.
+  for (int c = 0; ib_ && c < params_.ib_corrections; ++c) {
+    t0 = Clock::now();
+    ib_->apply(u_, ulat_, 0, pose);
+    ib_->apply(v_, vlat_, 1, pose);
+    timing_.ib += seconds_since(t0);
+    t0 = Clock::now();
+#pragma omp parallel for schedule(static)
+    for (int j = 0; j < ny; ++j)
+      for (int i = 0; i < nx; ++i)
+        rhs_[i + static_cast<std::size_t>(j) * nx] =
+            ((u_(i + 1, j) - u_(i, j)) / WX(i) + (v_(i, j + 1) - v_(i, j)) / WY(j)) / dt;
+    poisson_.solve(rhs_, false);
+    timing_.poisson += seconds_since(t0);
+    t0 = Clock::now();
+    auto phi = [&](int i, int j) {
+      if (grid_.periodic_x)
+        i = (i + nx) % nx;
+      if (grid_.periodic_y)
+        j = (j + ny) % ny;
+      return rhs_[i + static_cast<std::size_t>(j) * nx];
+    };
+#pragma omp parallel for schedule(static)
+    for (int j = ulat_.j_lo; j < ulat_.j_hi; ++j)
+      for (int i = ulat_.i_lo; i < ulat_.i_hi; ++i)
+        u_(i, j) -= dt * (phi(i, j) - phi(i - 1, j)) / (XC(i) - XC(i - 1));
+#pragma omp parallel for schedule(static)
+    for (int j = vlat_.j_lo; j < vlat_.j_hi; ++j)
+      for (int i = vlat_.i_lo; i < vlat_.i_hi; ++i)
+        v_(i, j) -= dt * (phi(i, j) - phi(i, j - 1)) / (YC(j) - YC(j - 1));
+#pragma omp parallel for schedule(static)
+    for (int j = 0; j < ny; ++j)
+      for (int i = 0; i < nx; ++i)
+        p_(i, j) += rhs_[i + static_cast<std::size_t>(j) * nx];
+    timing_.other += seconds_since(t0);
+  }
   fill_ghosts(u_, v_, t_new);
   std::swap(Hu_, Hu_old_);
   std::swap(Hv_, Hv_old_);

@@ -31,6 +31,8 @@ struct FlowParams {
   double dt = 1e-3;
   double max_cfl = 2.0; // a step above this is divergence
   PoissonOptions poisson;
+  // Extra forcing + projection passes per step (iterated direct forcing); 0: one pass.
+  int ib_corrections = 0;
   // The bottom and top sides when not periodic: the free stream (u, v given), no-slip walls
   // at rest (u = v = 0), or slip walls (du/dy = 0, v = 0).
   enum class Sides { free_stream, no_slip, slip } y_sides = Sides::free_stream;

@@ -38,6 +38,7 @@ FlowCase read_flow_case(TableReader& root) {
     c.perturbation = f.number("perturbation", c.perturbation, {0.0, 10.0});
     c.pressure_solver = f.text("pressure_solver", c.pressure_solver, {"multigrid", "direct"});
     c.pressure_tolerance = f.number("pressure_tolerance", c.pressure_tolerance, {1e-14, 1e-2});
+    c.ib_corrections = static_cast<int>(f.integer("ib_corrections", c.ib_corrections, 0, 10));
     f.finish();
     if (c.nu == 0.0 && std::hypot(c.u_inf, c.v_inf) == 0.0)
       throw InputError(f.where("nu") + " must be > 0 when the free stream is zero");
@@ -152,7 +153,8 @@ void write_flow_case(const FlowCase& c, toml::table& root) {
                                             {"convection", c.convection},
                                             {"perturbation", c.perturbation},
                                             {"pressure_solver", c.pressure_solver},
-                                            {"pressure_tolerance", c.pressure_tolerance}});
+                                            {"pressure_tolerance", c.pressure_tolerance},
+                                            {"ib_corrections", c.ib_corrections}});
   root.insert_or_assign("domain", toml::table{{"x_min", c.x_min},
                                               {"x_max", c.x_max},
                                               {"y_min", c.y_min},

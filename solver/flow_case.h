@@ -29,7 +29,8 @@ struct FlowCase {
   // Pressure solve: multigrid (MG-PCG, warm-started) or direct (CHOLMOD), and the
   // multigrid's tolerance on the divergence left, relative to the largest one removed.
   std::string pressure_solver = "multigrid";
-  double pressure_tolerance = 1e-6;
+  double pressure_tolerance = 1e-4;
+  int ib_corrections = 0; // extra forcing + projection passes per step (iterated forcing)
   // [domain]
   double x_min = -10, x_max = 20, y_min = -10, y_max = 10;
   bool periodic_x = false, periodic_y = false;

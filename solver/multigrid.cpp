@@ -4,8 +4,6 @@
 #include <Eigen/Sparse>
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 #include <stdexcept>
 
 namespace wap {
@@ -490,8 +488,6 @@ MultigridStats Multigrid::solve(const std::vector<double>& b, std::vector<double
   };
   MultigridStats st;
   double res = residual_max();
-  if (std::getenv("WAP_MG_DEBUG"))
-    std::fprintf(stderr, "mg start %.3e\n", res / bmax);
   const double target = tolerance * bmax;
   if (res > target) {
     precondition();
@@ -510,8 +506,6 @@ MultigridStats Multigrid::solve(const std::vector<double>& b, std::vector<double
         }
       ++st.iterations;
       res = residual_max();
-      if (std::getenv("WAP_MG_DEBUG"))
-        std::fprintf(stderr, "  it %d %.3e\n", st.iterations, res / bmax);
       if (res <= target)
         break;
       precondition();

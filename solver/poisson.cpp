@@ -17,6 +17,7 @@ struct PoissonSolver::Impl {
   Eigen::VectorXd b, x;
   std::unique_ptr<Multigrid> mg;
   std::vector<double> mg_b, mg_x; // mg_x: the last solution, the next warm start
+  std::vector<double> mg_inc;     // solves from zero (pressure increments)
 };
 
 PoissonSolver::PoissonSolver(const Grid& g, PoissonOptions options)
@@ -95,7 +96,7 @@ void PoissonSolver::set_warm_start(const std::vector<double>& x) {
   impl_->mg_x = x;
 }
 
-void PoissonSolver::solve(std::vector<double>& r) {
+void PoissonSolver::solve(std::vector<double>& r, bool warm) {
   Impl& m = *impl_;
   const int n = m.nx * m.ny;
   double net = 0.0, total_area = 0.0;
@@ -107,7 +108,11 @@ void PoissonSolver::solve(std::vector<double>& r) {
   if (m.mg) {
     for (int k = 0; k < n; ++k)
       m.mg_b[k] = -(r[k] - mean_source) * m.area[k];
-    const MultigridStats st = m.mg->solve(m.mg_b, m.mg_x, options_.tolerance, options_.max_iterations);
+    if (!warm) {
+      m.mg_inc.assign(n, 0.0);
+    }
+    std::vector<double>& x = warm ? m.mg_x : m.mg_inc;
+    const MultigridStats st = m.mg->solve(m.mg_b, x, options_.tolerance, options_.max_iterations);
     last_iterations_ = st.iterations;
     total_iterations_ += st.iterations;
     if (!(st.residual <= options_.tolerance))
@@ -116,10 +121,10 @@ void PoissonSolver::solve(std::vector<double>& r) {
                                std::to_string(st.residual) + ")");
     double mean = 0.0;
     for (int k = 0; k < n; ++k)
-      mean += m.mg_x[k] * m.area[k];
+      mean += x[k] * m.area[k];
     mean /= total_area;
     for (int k = 0; k < n; ++k)
-      r[k] = m.mg_x[k] - mean;
+      r[k] = x[k] - mean;
     return;
   }
   for (int k = 0; k < n; ++k)

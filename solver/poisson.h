@@ -17,7 +17,7 @@ struct PoissonOptions {
   PoissonMethod method = PoissonMethod::multigrid;
   // Multigrid: iterate until the divergence left, max |D G phi - rhs|, is below this
   // fraction of max |rhs|.
-  double tolerance = 1e-6;
+  double tolerance = 1e-4;
   int max_iterations = 200;
 };
 
@@ -31,7 +31,9 @@ public:
   // rhs: nx*ny values (i fastest), the divergence to remove; on return phi (same layout),
   // with its mean removed. The compatible part of rhs is solved; a net source (which has no
   // Neumann solution) is removed first, uniformly.
-  void solve(std::vector<double>& rhs_to_phi);
+  // warm: start the multigrid from the last warm-started solution (and keep this one as
+  // the next start); false: from zero, leaving the warm start alone (for increments).
+  void solve(std::vector<double>& rhs_to_phi, bool warm = true);
   double factor_seconds() const { return factor_seconds_; } // set-up time
   // Multigrid: PCG iterations of the last solve and in all (0 for the direct solver).
   int last_iterations() const { return last_iterations_; }

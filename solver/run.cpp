@@ -63,6 +63,7 @@ int run_prescribed(const CaseConfig& c, const std::filesystem::path& out,
   params.max_cfl = fc.max_cfl;
   params.poisson = poisson_options(fc);
   params.y_sides = y_sides(fc);
+  params.ib_corrections = fc.ib_corrections;
   const double U_ref = fc.reference_velocity > 0
                            ? fc.reference_velocity
                            : (std::hypot(U.x, U.y) > 0 ? std::hypot(U.x, U.y) : 1.0);
@@ -79,7 +80,7 @@ int run_prescribed(const CaseConfig& c, const std::filesystem::path& out,
       const double r2 = (x - 2.0) * (x - 2.0) + y * y;
       return Vec2{U.x, U.y + fc.perturbation * std::exp(-r2)};
     });
-  log << "pressure matrix factored in " << solver.poisson_factor_seconds() << " s\n";
+  log << "pressure solver (" << fc.pressure_solver << ") set up in " << solver.poisson_factor_seconds() << " s\n";
   std::ofstream ts(out / "timeseries.csv");
   ts.precision(12);
   ts << "t,x,y,angle,vx,vy,omega,CD,CL,CM,cfl\n";
@@ -150,6 +151,12 @@ int run_prescribed(const CaseConfig& c, const std::filesystem::path& out,
   m["ns_per_cell_step"] =
       solver.steps() > 0 ? 1e9 * wall / (double(solver.steps()) * grid.cells()) : 0;
   m["average_from"] = fc.average_from;
+  m["pressure"] = {{"solver", fc.pressure_solver},
+                   {"tolerance", fc.pressure_tolerance},
+                   {"iterations_per_step", solver.steps() > 0
+                                               ? double(solver.poisson().total_iterations()) /
+                                                     double(solver.steps())
+                                               : 0.0}};
   if (!cd.empty()) {
     double mcd = 0, mcl = 0, lo = cl[0], hi = cl[0];
     for (std::size_t k = 0; k < cd.size(); ++k) {

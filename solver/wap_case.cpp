@@ -36,6 +36,7 @@ WapConfig read_wap_config(TableReader& root) {
     c.convection = s.text("convection", c.convection, {"", "central", "quick"});
     c.pressure_solver = s.text("pressure_solver", c.pressure_solver, {"multigrid", "direct"});
     c.pressure_tolerance = s.number("pressure_tolerance", c.pressure_tolerance, {1e-14, 1e-2});
+    c.ib_corrections = static_cast<int>(s.integer("ib_corrections", c.ib_corrections, 0, 10));
     c.cfl = s.number("cfl", c.cfl, {1e-3, 1.0});
     c.transient_periods = s.number("transient_periods", c.transient_periods, {0.0, 1000.0});
     c.averaging_periods =
@@ -73,6 +74,7 @@ void write_wap_config(const WapConfig& c, toml::table& root) {
                                                   {"convection", c.convection},
                                                   {"pressure_solver", c.pressure_solver},
                                                   {"pressure_tolerance", c.pressure_tolerance},
+                                                  {"ib_corrections", c.ib_corrections},
                                                   {"cfl", c.cfl},
                                                   {"transient_periods", c.transient_periods},
                                                   {"averaging_periods", c.averaging_periods},
@@ -124,6 +126,7 @@ WapSetup make_wap_setup(const WaveConfig& waves, const WapConfig& w) {
   f.convection = w.convection.empty() ? pg.convection : w.convection;
   f.pressure_solver = w.pressure_solver;
   f.pressure_tolerance = w.pressure_tolerance;
+  f.ib_corrections = w.ib_corrections;
   // The paper's domain: 10 C x 13 C, leading edge 4.5 C from the inlet; pivot at x = 0.
   f.x_min = -w.pivot - 4.5;
   f.x_max = f.x_min + 10.0;

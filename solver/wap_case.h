@@ -31,7 +31,8 @@ struct WapConfig {
   double dx = 0.0;        // > 0 overrides the preset's spacing
   std::string convection; // empty: the preset's
   std::string pressure_solver = "multigrid"; // multigrid | direct (see FlowCase)
-  double pressure_tolerance = 1e-6;
+  double pressure_tolerance = 1e-4;
+  int ib_corrections = 0; // see FlowCase
   double cfl = 0.3;
   double transient_periods = 1.0;
   int averaging_periods = 1;

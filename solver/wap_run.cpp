@@ -138,6 +138,7 @@ int run_wap(const CaseConfig& c, const fs::path& out, const RunControl& control)
   fp.dt = stable_dt(grid, fp.nu, s.flow.u_max, w.cfl);
   fp.max_cfl = s.flow.max_cfl;
   fp.poisson = poisson_options(s.flow);
+  fp.ib_corrections = s.flow.ib_corrections;
   const double dt = fp.dt;
   const long long total = static_cast<long long>(std::ceil(s.t_end / dt - 1e-9));
 
@@ -172,6 +173,7 @@ int run_wap(const CaseConfig& c, const fs::path& out, const RunControl& control)
     std::ofstream(ts_path) << "t,h,hdot,hddot,theta,thetadot,CT,CL,CM,cfl,iterations\n";
     r.ts_bytes = static_cast<long long>(fs::file_size(ts_path));
   }
+  const long long fluid_steps_at_start = r.iterations; // for this session's pressure count
   log << "case " << c.name << ": preset " << w.preset << ", grid " << grid.nx() << " x "
       << grid.ny() << " = " << grid.cells() << " cells, dx " << s.flow.dx << ", dt " << dt << ", "
       << total << " steps, convection " << s.flow.convection << ", coupling " << w.scheme
@@ -386,6 +388,13 @@ int run_wap(const CaseConfig& c, const fs::path& out, const RunControl& control)
   if (r.unconverged > 0)
     warnings.push_back("coupling not converged in " + std::to_string(r.unconverged) + " steps");
   m["warnings"] = warnings;
+  m["pressure"] = {{"solver", s.flow.pressure_solver},
+                   {"tolerance", s.flow.pressure_tolerance},
+                   {"iterations_per_fluid_step", // this session's (a resume starts anew)
+                    r.iterations > fluid_steps_at_start
+                        ? double(flow.poisson().total_iterations()) /
+                              double(r.iterations - fluid_steps_at_start)
+                        : 0.0}};
   m["performance"] = {
       {"wall_s", wall},
       {"threads", thread_count()},

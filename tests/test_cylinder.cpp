@@ -5,6 +5,8 @@
 #include "flow.h"
 #include "forces.h"
 
+#include <cmath>
+#include <cstdio>
 #include <gtest/gtest.h>
 
 using namespace wap;
@@ -120,4 +122,41 @@ TEST(Cylinder, GalileanInvarianceAndNoFreshCellSpikes) {
   }
   RecordProperty("spike_fraction", std::to_string(worst / mm));
   EXPECT_LT(worst / mm, 0.05) << worst;
+}
+
+namespace {
+// A fixed 25:2 ellipse (the foil) at 8 degrees in a stream, Re = 1000, 4 cells across its
+// thickness: the largest speed left inside it after the step (it should be 0) and C_L.
+std::pair<double, double> thin_foil_leak(int corrections) {
+  Grid g;
+  g.x = stretched_axis(-2, 4, -0.7, 1.1, 0.02, 1.1);
+  g.y = stretched_axis(-2, 2, -0.25, 0.25, 0.02, 1.1);
+  FlowParams p;
+  p.nu = 1e-3;
+  p.convection = Convection::quick;
+  p.dt = stable_dt(g, p.nu, 2.0, 0.3);
+  p.ib_corrections = corrections;
+  auto foil = make_ellipse(0.5, 0.04, {0.4, 0.0});
+  FlowSolver s(g, p, foil.get());
+  Pose pose;
+  pose.angle = -8.0 * M_PI / 180.0; // nose up (counter-clockwise angles)
+  s.set_velocity([](double, double) { return Vec2{1.0, 0.0}; });
+  while (s.time() < 0.6)
+    s.step(pose);
+  double leak = 0.0;
+  for (double xb = 0.0; xb <= 0.8; xb += 0.05) // along the chord, inside
+    leak = std::max(leak, std::hypot(s.velocity_at(pose.to_lab({xb, 0.0})).x,
+                                     s.velocity_at(pose.to_lab({xb, 0.0})).y));
+  const Forces f = surface_forces(s, *foil, pose, pose.position);
+  return {leak, 2 * f.force.y};
+}
+} // namespace
+
+TEST(ImmersedBoundary, IteratedForcingStopsTheLeakThroughAThinFoil) {
+  const auto [leak0, cl0] = thin_foil_leak(0);
+  const auto [leak2, cl2] = thin_foil_leak(2);
+  std::printf("thin foil: interior speed %.4f -> %.4f U, C_L %.4f -> %.4f\n", leak0, leak2, cl0, cl2);
+  EXPECT_GT(leak0, 0.02); // the single-pass scheme leaks (why the iteration exists)
+  EXPECT_LT(leak2, 0.5 * leak0);
+  EXPECT_GT(cl2, 0.0);
 }
