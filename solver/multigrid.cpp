@@ -356,6 +356,7 @@ Multigrid::Multigrid(const Grid& g) {
   z_.assign(size, 0.0);
   p_.assign(size, 0.0);
   q_.assign(size, 0.0);
+  row_sums_.assign(levels_[0]->ny, 0.0);
 }
 
 Multigrid::~Multigrid() = default;
@@ -466,12 +467,19 @@ MultigridStats Multigrid::solve(const std::vector<double>& b, std::vector<double
         m = std::max(m, std::abs(r[L.id(i, j)]) / L.area[L.id(i, j)]);
     return m;
   };
+  // Row sums in parallel, then their sum in row order: the same bits on any number of
+  // threads (an OpenMP reduction's order would depend on it).
   auto dot = [&](const std::vector<double>& a, const std::vector<double>& c) {
-    double s = 0.0;
-#pragma omp parallel for reduction(+ : s) schedule(static)
-    for (int j = 0; j < ny; ++j)
+#pragma omp parallel for schedule(static)
+    for (int j = 0; j < ny; ++j) {
+      double s = 0.0;
       for (int i = 0; i < nx; ++i)
         s += a[L.id(i, j)] * c[L.id(i, j)];
+      row_sums_[j] = s;
+    }
+    double s = 0.0;
+    for (int j = 0; j < ny; ++j)
+      s += row_sums_[j];
     return s;
   };
   // The preconditioned residual without its constant part (the null space of A).

@@ -388,15 +388,14 @@ int run_wap(const CaseConfig& c, const fs::path& out, const RunControl& control)
   if (r.unconverged > 0)
     warnings.push_back("coupling not converged in " + std::to_string(r.unconverged) + " steps");
   m["warnings"] = warnings;
-  m["pressure"] = {{"solver", s.flow.pressure_solver},
-                   {"tolerance", s.flow.pressure_tolerance},
-                   {"iterations_per_fluid_step", // this session's (a resume starts anew)
-                    r.iterations > fluid_steps_at_start
-                        ? double(flow.poisson().total_iterations()) /
-                              double(r.iterations - fluid_steps_at_start)
-                        : 0.0}};
+  m["pressure"] = {{"solver", s.flow.pressure_solver}, {"tolerance", s.flow.pressure_tolerance}};
   m["performance"] = {
       {"wall_s", wall},
+      // this session's (a resumed run counts anew), like the wall time
+      {"pressure_iterations_per_fluid_step",
+       r.iterations > fluid_steps_at_start ? double(flow.poisson().total_iterations()) /
+                                                 double(r.iterations - fluid_steps_at_start)
+                                           : 0.0},
       {"threads", thread_count()},
       {"ns_per_cell_step", r.step > 0 ? 1e9 * wall / (double(r.iterations) * grid.cells()) : 0.0}};
   write_file_atomic(out / "metrics.json", m.dump(2) + "\n");
