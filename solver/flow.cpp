@@ -98,6 +98,25 @@ void FlowSolver::set_velocity(const std::function<Vec2(double, double)>& f) {
   fill_ghosts(u_, v_, t_);
 }
 
+void FlowSolver::subtract_gradient_of_rhs(double dt) {
+  const int nx = grid_.nx(), ny = grid_.ny();
+  auto phi = [&](int i, int j) {
+    if (grid_.periodic_x)
+      i = (i + nx) % nx;
+    if (grid_.periodic_y)
+      j = (j + ny) % ny;
+    return rhs_[i + static_cast<std::size_t>(j) * nx];
+  };
+#pragma omp parallel for schedule(static)
+  for (int j = ulat_.j_lo; j < ulat_.j_hi; ++j)
+    for (int i = ulat_.i_lo; i < ulat_.i_hi; ++i)
+      u_(i, j) -= dt * (phi(i, j) - phi(i - 1, j)) / (XC(i) - XC(i - 1));
+#pragma omp parallel for schedule(static)
+  for (int j = vlat_.j_lo; j < vlat_.j_hi; ++j)
+    for (int i = vlat_.i_lo; i < vlat_.i_hi; ++i)
+      v_(i, j) -= dt * (phi(i, j) - phi(i, j - 1)) / (YC(j) - YC(j - 1));
+}
+
 double FlowSolver::side_normal_velocity(double t) const {
   return params_.y_sides == FlowParams::Sides::free_stream ? params_.freestream(t).y : 0.0;
 }
@@ -298,23 +317,9 @@ StepStats FlowSolver::step(const Pose& pose) {
   for (int j = 0; j < ny; ++j)
     for (int i = 0; i < nx; ++i)
       p_(i, j) = rhs_[i + static_cast<std::size_t>(j) * nx];
-  auto P = [&](int i, int j) {
-    if (grid_.periodic_x)
-      i = (i + nx) % nx;
-    if (grid_.periodic_y)
-      j = (j + ny) % ny;
-    return p_(i, j);
-  };
   u_ = us_;
   v_ = vs_;
-#pragma omp parallel for schedule(static)
-  for (int j = ulat_.j_lo; j < ulat_.j_hi; ++j)
-    for (int i = ulat_.i_lo; i < ulat_.i_hi; ++i)
-      u_(i, j) -= dt * (P(i, j) - P(i - 1, j)) / (XC(i) - XC(i - 1));
-#pragma omp parallel for schedule(static)
-  for (int j = vlat_.j_lo; j < vlat_.j_hi; ++j)
-    for (int i = vlat_.i_lo; i < vlat_.i_hi; ++i)
-      v_(i, j) -= dt * (P(i, j) - P(i, j - 1)) / (YC(j) - YC(j - 1));
+  subtract_gradient_of_rhs(dt);
   // Iterated direct forcing: the projection moves the velocity at the forcing nodes by
   // dt grad p, a slip error of O(dt). Each correction re-imposes the body's velocity and
   // projects again with a pressure increment phi (p += phi), converging towards a field
@@ -333,21 +338,7 @@ StepStats FlowSolver::step(const Pose& pose) {
     poisson_.solve(rhs_, false);
     timing_.poisson += seconds_since(t0);
     t0 = Clock::now();
-    auto phi = [&](int i, int j) {
-      if (grid_.periodic_x)
-        i = (i + nx) % nx;
-      if (grid_.periodic_y)
-        j = (j + ny) % ny;
-      return rhs_[i + static_cast<std::size_t>(j) * nx];
-    };
-#pragma omp parallel for schedule(static)
-    for (int j = ulat_.j_lo; j < ulat_.j_hi; ++j)
-      for (int i = ulat_.i_lo; i < ulat_.i_hi; ++i)
-        u_(i, j) -= dt * (phi(i, j) - phi(i - 1, j)) / (XC(i) - XC(i - 1));
-#pragma omp parallel for schedule(static)
-    for (int j = vlat_.j_lo; j < vlat_.j_hi; ++j)
-      for (int i = vlat_.i_lo; i < vlat_.i_hi; ++i)
-        v_(i, j) -= dt * (phi(i, j) - phi(i, j - 1)) / (YC(j) - YC(j - 1));
+    subtract_gradient_of_rhs(dt);
 #pragma omp parallel for schedule(static)
     for (int j = 0; j < ny; ++j)
       for (int i = 0; i < nx; ++i)

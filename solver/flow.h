@@ -93,6 +93,8 @@ public:
 private:
   void fill_ghosts(Field& u, Field& v, double t) const;
   double side_normal_velocity(double t) const; // v on the bottom and top sides
+  // u -= dt grad(phi) with phi the cell values in rhs_ (after a pressure solve).
+  void subtract_gradient_of_rhs(double dt);
   void momentum_rhs(Field& Hu, Field& Hv) const;
   double face_value(double ut, double um, double uc, double up, double upp) const;
 
