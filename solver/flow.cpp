@@ -56,7 +56,8 @@ double stable_dt(const Grid& g, double nu, double u_max, double cfl) {
 }
 
 FlowSolver::FlowSolver(Grid grid, FlowParams params, const Shape* shape)
-    : grid_(std::move(grid)), params_(std::move(params)), shape_(shape), poisson_(grid_, params_.poisson) {
+    : grid_(std::move(grid)), params_(std::move(params)), shape_(shape),
+      poisson_(grid_, params_.poisson) {
   const int nx = grid_.nx(), ny = grid_.ny();
   extend(grid_.x, grid_.periodic_x, xf_, xc_, wx_);
   extend(grid_.y, grid_.periodic_y, yf_, yc_, wy_);
@@ -167,7 +168,8 @@ void FlowSolver::fill_ghosts(Field& u, Field& v, double t) const {
     // Ghost u mirrors about the side: u_ghost = 2 u_side - u (Dirichlet) or u (slip).
     using Sides = FlowParams::Sides;
     const Sides sides = params_.y_sides;
-    const double u_side = sides == Sides::free_stream ? U.x : 0.0;
+    const bool given_u = sides == Sides::free_stream || sides == Sides::open;
+    const double u_side = given_u ? U.x : 0.0;
     const double mirror = sides == Sides::slip ? 1.0 : -1.0;
     const double v_side = side_normal_velocity(t);
     for (int i = -2; i <= nx + 1; ++i) {
@@ -177,8 +179,11 @@ void FlowSolver::fill_ghosts(Field& u, Field& v, double t) const {
       u(i, ny + 1) = u(i, ny);
     }
     for (int i = -2; i <= nx; ++i) {
-      v(i, 0) = v_side;
-      v(i, ny) = v_side;
+      // Open sides keep the boundary v the step gave them (inside the x range).
+      if (sides != Sides::open || i < 0 || i >= nx) {
+        v(i, 0) = v_side;
+        v(i, ny) = v_side;
+      }
       v(i, -1) = 2.0 * v(i, 0) - v(i, 1);
       v(i, -2) = v(i, -1);
       v(i, ny + 1) = 2.0 * v(i, ny) - v(i, ny - 1);
@@ -272,7 +277,12 @@ StepStats FlowSolver::step(const Pose& pose) {
       us_(nx, j) = u_(nx, j) - dt * Uc * (u_(nx, j) - u_(nx - 1, j)) / WX(nx - 1);
     }
   }
-  if (!grid_.periodic_y)
+  if (!grid_.periodic_y && params_.y_sides == FlowParams::Sides::open)
+    for (int i = 0; i < nx; ++i) { // dv/dy = 0 on the side
+      vs_(i, 0) = vs_(i, 1);
+      vs_(i, ny) = vs_(i, ny - 1);
+    }
+  else if (!grid_.periodic_y)
     for (int i = 0; i < nx; ++i)
       vs_(i, 0) = vs_(i, ny) = side_normal_velocity(t_new);
   timing_.rhs += seconds_since(t0);

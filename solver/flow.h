@@ -34,8 +34,9 @@ struct FlowParams {
   // Extra forcing + projection passes per step (iterated direct forcing); 0: one pass.
   int ib_corrections = 0;
   // The bottom and top sides when not periodic: the free stream (u, v given), no-slip walls
-  // at rest (u = v = 0), or slip walls (du/dy = 0, v = 0).
-  enum class Sides { free_stream, no_slip, slip } y_sides = Sides::free_stream;
+  // at rest (u = v = 0), slip walls (du/dy = 0, v = 0), or open sides (u given, dv/dy = 0:
+  // the flow may leave or enter, so a body's wake displaces no fluid back into the domain).
+  enum class Sides { free_stream, no_slip, slip, open } y_sides = Sides::free_stream;
 };
 
 // A time step inside the stability limits of the explicit scheme: convective CFL `cfl` for

@@ -14,6 +14,8 @@ FlowParams::Sides y_sides(const FlowCase& c) {
     return FlowParams::Sides::no_slip;
   if (c.y_sides == "slip")
     return FlowParams::Sides::slip;
+  if (c.y_sides == "open")
+    return FlowParams::Sides::open;
   return FlowParams::Sides::free_stream;
 }
 
@@ -51,7 +53,7 @@ FlowCase read_flow_case(TableReader& root) {
     c.y_max = d.number("y_max", c.y_max, any);
     c.periodic_x = d.boolean("periodic_x", c.periodic_x);
     c.periodic_y = d.boolean("periodic_y", c.periodic_y);
-    c.y_sides = d.text("y_sides", c.y_sides, {"free_stream", "no_slip", "slip"});
+    c.y_sides = d.text("y_sides", c.y_sides, {"free_stream", "no_slip", "slip", "open"});
     d.finish();
     if (!(c.x_max > c.x_min))
       throw InputError(d.where("x_max") + " must be > domain.x_min");

@@ -34,7 +34,7 @@ struct FlowCase {
   // [domain]
   double x_min = -10, x_max = 20, y_min = -10, y_max = 10;
   bool periodic_x = false, periodic_y = false;
-  std::string y_sides = "free_stream"; // free_stream | no_slip | slip (when not periodic_y)
+  std::string y_sides = "free_stream"; // free_stream | no_slip | slip | open (when not periodic_y)
   // [grid]
   double box_x_min = -1, box_x_max = 3, box_y_min = -1, box_y_max = 1;
   double dx = 0.05, stretch = 1.05;

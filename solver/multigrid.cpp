@@ -91,12 +91,12 @@ Transfer transfer(const LevelAxis& fine, const LevelAxis& coarse) {
 struct Multigrid::Level {
   LevelAxis X, Y;
   int nx = 0, ny = 0, sx = 0;
-  std::vector<double> diag, area;  // padded
-  std::vector<double> x, b, r;     // padded
+  std::vector<double> diag, area; // padded
+  std::vector<double> x, b, r;    // padded
   // Thomas factors along rows (x-lines) and columns (y-lines), in single precision: they
   // only shape the preconditioner, and half the bytes is most of a smoother's cost.
   std::vector<float> xcp, xinv, ycp, yinv;
-  Transfer tx, ty;                 // from the next coarser level to this one
+  Transfer tx, ty; // from the next coarser level to this one
 
   std::size_t id(int i, int j) const {
     return static_cast<std::size_t>(i + 1) + static_cast<std::size_t>(j + 1) * sx;
@@ -156,18 +156,32 @@ struct Multigrid::Level {
       }
   }
 
-  // out = in_b - A in (out = r) or out = A in when in_b is null.
+  // out = in_b - A in (out = r) or out = A in when in_b is null. With row_dots, also
+  // in . out of each row j into (*row_dots)[3 j] (for CG's p . A p in the same pass).
   void apply(const std::vector<double>& in, const std::vector<double>* in_b,
-             std::vector<double>& out) const {
+             std::vector<double>& out, std::vector<double>* row_dots = nullptr) const {
+    if (row_dots)
+      apply_rows<true>(in, in_b, out, row_dots);
+    else
+      apply_rows<false>(in, in_b, out, nullptr);
+  }
+  template <bool with_dots>
+  void apply_rows(const std::vector<double>& in, const std::vector<double>* in_b,
+                  std::vector<double>& out, std::vector<double>* row_dots) const {
 #pragma omp parallel for schedule(static)
     for (int j = 0; j < ny; ++j) {
       const double wy = Y.w[j], gs = Y.g[j], gn = Y.g[j + 1];
+      double dot = 0.0;
       for (int i = 0; i < nx; ++i) {
         const std::size_t k = id(i, j);
         const double Ax = diag[k] * in[k] - wy * (X.g[i] * in[k - 1] + X.g[i + 1] * in[k + 1]) -
                           X.w[i] * (gs * in[k - sx] + gn * in[k + sx]);
         out[k] = in_b ? (*in_b)[k] - Ax : Ax;
+        if constexpr (with_dots)
+          dot += in[k] * out[k];
       }
+      if constexpr (with_dots)
+        (*row_dots)[3 * static_cast<std::size_t>(j)] = dot;
     }
   }
 
@@ -176,8 +190,7 @@ struct Multigrid::Level {
   // the core independent work.
   // zero_rest: the rows not being solved hold zeros (the first sweep from x = 0), so they
   // are not read.
-  template <int G, bool zero_rest>
-  void xline_group(const int* rows) {
+  template <int G, bool zero_rest> void xline_group(const int* rows) {
     std::size_t k0[G];
     double wy[G], gs[G], gn[G], prev[G];
     for (int q = 0; q < G; ++q) {
@@ -356,7 +369,7 @@ Multigrid::Multigrid(const Grid& g) {
   z_.assign(size, 0.0);
   p_.assign(size, 0.0);
   q_.assign(size, 0.0);
-  row_sums_.assign(levels_[0]->ny, 0.0);
+  row_sums_.assign(3 * static_cast<std::size_t>(levels_[0]->ny), 0.0);
 }
 
 Multigrid::~Multigrid() = default;
@@ -412,7 +425,8 @@ void Multigrid::vcycle(std::size_t l) {
     }
     for (int k = 0; k < nrows; ++k) {
       const int j = rows[k];
-      const double wj = (L.ty.i0[j] == J ? 1.0 - L.ty.t[j] : 0.0) + (L.ty.i1[j] == J ? L.ty.t[j] : 0.0);
+      const double wj =
+          (L.ty.i0[j] == J ? 1.0 - L.ty.t[j] : 0.0) + (L.ty.i1[j] == J ? L.ty.t[j] : 0.0);
       if (wj == 0.0)
         continue;
       const double* r = L.r.data() + L.id(0, j);
@@ -434,7 +448,8 @@ void Multigrid::vcycle(std::size_t l) {
     for (int i = 0; i < L.nx; ++i) {
       const int a = L.tx.i0[i], b = L.tx.i1[i];
       const double ti = L.tx.t[i];
-      x[i] += (1.0 - tj) * ((1.0 - ti) * c0[a] + ti * c0[b]) + tj * ((1.0 - ti) * c1[a] + ti * c1[b]);
+      x[i] +=
+          (1.0 - tj) * ((1.0 - ti) * c0[a] + ti * c0[b]) + tj * ((1.0 - ti) * c1[a] + ti * c1[b]);
     }
   }
   L.smooth(true);
@@ -444,9 +459,9 @@ MultigridStats Multigrid::solve(const std::vector<double>& b, std::vector<double
                                 double tolerance, int max_iterations) {
   Level& L = *levels_[0];
   const int nx = L.nx, ny = L.ny;
+  const double ncells = static_cast<double>(nx) * ny;
   auto cell = [&](int i, int j) { return i + static_cast<std::size_t>(j) * nx; };
-  // Work in the padded layout: x in p_ (temporarily), r in L.b (the V-cycle's input), z in
-  // L.x (its output).
+  // Work in the padded layout: r in L.b (the V-cycle's input), z in L.x (its output).
   std::vector<double>& r = L.b;
   std::vector<double>& z = L.x;
   std::vector<double>& xs = z_;
@@ -459,73 +474,72 @@ MultigridStats Multigrid::solve(const std::vector<double>& b, std::vector<double
     }
   L.fill_ghosts(xs);
   L.apply(xs, &r_, r);
-  auto residual_max = [&] {
-    double m = 0.0;
-#pragma omp parallel for reduction(max : m) schedule(static)
-    for (int j = 0; j < ny; ++j)
-      for (int i = 0; i < nx; ++i)
-        m = std::max(m, std::abs(r[L.id(i, j)]) / L.area[L.id(i, j)]);
-    return m;
-  };
-  // Row sums in parallel, then their sum in row order: the same bits on any number of
-  // threads (an OpenMP reduction's order would depend on it).
-  auto dot = [&](const std::vector<double>& a, const std::vector<double>& c) {
-#pragma omp parallel for schedule(static)
-    for (int j = 0; j < ny; ++j) {
-      double s = 0.0;
-      for (int i = 0; i < nx; ++i)
-        s += a[L.id(i, j)] * c[L.id(i, j)];
-      row_sums_[j] = s;
-    }
+  // Sums are taken per row in parallel and then added in row order, so that the result
+  // has the same bits on any number of threads (an OpenMP reduction's order would not).
+  auto row_order_sum = [&](int column) {
     double s = 0.0;
     for (int j = 0; j < ny; ++j)
-      s += row_sums_[j];
+      s += row_sums_[3 * static_cast<std::size_t>(j) + column];
     return s;
   };
-  // The preconditioned residual without its constant part (the null space of A).
+  double res = 0.0;
+#pragma omp parallel for reduction(max : res) schedule(static)
+  for (int j = 0; j < ny; ++j)
+    for (int i = 0; i < nx; ++i)
+      res = std::max(res, std::abs(r[L.id(i, j)]) / L.area[L.id(i, j)]);
+  // z = V-cycle(r), then in one pass the sums that remove z's constant part (the null space
+  // of A) without a pass of its own: returns r . (z - mean) and sets mean.
+  double mean = 0.0;
   auto precondition = [&] {
     vcycle(0);
-    double mean = 0.0;
-    for (int j = 0; j < ny; ++j)
-      for (int i = 0; i < nx; ++i)
-        mean += z[L.id(i, j)];
-    mean /= static_cast<double>(nx) * ny;
-    for (int j = 0; j < ny; ++j)
-      for (int i = 0; i < nx; ++i)
-        z[L.id(i, j)] -= mean;
+#pragma omp parallel for schedule(static)
+    for (int j = 0; j < ny; ++j) {
+      double sz = 0.0, sr = 0.0, srz = 0.0;
+      for (int i = 0; i < nx; ++i) {
+        const std::size_t k = L.id(i, j);
+        sz += z[k];
+        sr += r[k];
+        srz += r[k] * z[k];
+      }
+      row_sums_[3 * static_cast<std::size_t>(j)] = sz;
+      row_sums_[3 * static_cast<std::size_t>(j) + 1] = sr;
+      row_sums_[3 * static_cast<std::size_t>(j) + 2] = srz;
+    }
+    mean = row_order_sum(0) / ncells;
+    return row_order_sum(2) - mean * row_order_sum(1);
   };
   MultigridStats st;
-  double res = residual_max();
   const double target = tolerance * bmax;
   if (res > target) {
-    precondition();
-    p_ = z;
-    double rz = dot(r, z);
+    double rz = precondition();
+    double beta = 0.0;
     while (st.iterations < max_iterations) {
-      L.fill_ghosts(p_);
-      L.apply(p_, nullptr, q_);
-      const double alpha = rz / dot(p_, q_);
+      // p = (z - mean) + beta p, then q = A p and p . q, in two passes (A needs p's
+      // neighbours).
 #pragma omp parallel for schedule(static)
+      for (int j = 0; j < ny; ++j)
+        for (int i = 0; i < nx; ++i) {
+          const std::size_t k = L.id(i, j);
+          p_[k] = (z[k] - mean) + beta * p_[k];
+        }
+      L.fill_ghosts(p_);
+      L.apply(p_, nullptr, q_, &row_sums_);
+      const double alpha = rz / row_order_sum(0);
+      res = 0.0;
+#pragma omp parallel for reduction(max : res) schedule(static)
       for (int j = 0; j < ny; ++j)
         for (int i = 0; i < nx; ++i) {
           const std::size_t k = L.id(i, j);
           xs[k] += alpha * p_[k];
           r[k] -= alpha * q_[k];
+          res = std::max(res, std::abs(r[k]) / L.area[k]);
         }
       ++st.iterations;
-      res = residual_max();
       if (res <= target)
         break;
-      precondition();
-      const double rz_new = dot(r, z);
-      const double beta = rz_new / rz;
+      const double rz_new = precondition();
+      beta = rz_new / rz;
       rz = rz_new;
-#pragma omp parallel for schedule(static)
-      for (int j = 0; j < ny; ++j)
-        for (int i = 0; i < nx; ++i) {
-          const std::size_t k = L.id(i, j);
-          p_[k] = z[k] + beta * p_[k];
-        }
     }
   }
   for (int j = 0; j < ny; ++j)

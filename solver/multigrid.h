@@ -46,7 +46,7 @@ private:
   std::vector<std::unique_ptr<Level>> levels_;
   std::unique_ptr<Coarsest> coarsest_;
   std::vector<double> r_, z_, p_, q_; // PCG work vectors, allocated once
-  std::vector<double> row_sums_;      // for dot products in a fixed order
+  std::vector<double> row_sums_;      // three sums per row, for sums in a fixed order
   void vcycle(std::size_t l);
 };
 

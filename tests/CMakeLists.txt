@@ -2,6 +2,7 @@ include(GoogleTest)
 set(WAP_TEST_SOURCES
   test_body.cpp
   test_config_reader.cpp
+  test_added_inertia.cpp
   test_cylinder.cpp
   test_field_output.cpp
   test_field_raster.cpp

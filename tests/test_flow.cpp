@@ -1,4 +1,5 @@
 #include "flow.h"
+#include "forces.h"
 
 #include <cmath>
 #include <cstdio>
@@ -124,4 +125,43 @@ TEST(Walls, SlipWallsKeepAUniformStream) {
     s->step(Pose{});
   for (double y : {-0.45, 0.0, 0.45})
     EXPECT_NEAR(s->velocity_at({6.0, y}).x, 1.0, 1e-6) << y;
+}
+
+namespace {
+// A cylinder (D = 1, Re = 40) in a domain only 6 D high: with the free stream held on the
+// sides the wake's displacement has nowhere to go (blockage speeds the flow up); open sides
+// let it leave.
+struct SideResult {
+  double cd, v_top, v_bottom, divergence;
+};
+SideResult blocked_cylinder(FlowParams::Sides sides) {
+  Grid g;
+  g.x = stretched_axis(-5, 10, -1.0, 3.0, 0.1, 1.08);
+  g.y = stretched_axis(-3, 3, -1.0, 1.0, 0.1, 1.08);
+  FlowParams p;
+  p.nu = 1.0 / 40;
+  p.y_sides = sides;
+  p.dt = stable_dt(g, p.nu, 1.5, 0.3);
+  auto shape = make_ellipse(0.5, 0.5, {0, 0});
+  FlowSolver s(g, p, shape.get());
+  StepStats st;
+  while (s.time() < 15.0)
+    st = s.step(Pose{});
+  const Forces f = surface_forces(s, *shape, Pose{}, {0, 0});
+  return {2 * f.force.x, s.velocity_at({2.0, 3.0}).y, s.velocity_at({2.0, -3.0}).y,
+          st.max_divergence};
+}
+} // namespace
+
+TEST(OpenSides, LetTheWakeDisplacementLeave) {
+  const SideResult held = blocked_cylinder(FlowParams::Sides::free_stream);
+  const SideResult open = blocked_cylinder(FlowParams::Sides::open);
+  std::printf("6 D high: C_D %.4f (free stream held) vs %.4f (open); side v %.4f / %.4f\n", held.cd,
+              open.cd, open.v_top, open.v_bottom);
+  EXPECT_NEAR(held.v_top, 0.0, 1e-12);
+  EXPECT_GT(open.v_top, 0.005);     // fluid leaves through the top ...
+  EXPECT_LT(open.v_bottom, -0.005); // ... and the bottom
+  EXPECT_LT(open.cd, 0.97 * held.cd);
+  // The Neumann problem stays compatible: no more divergence left than with closed sides.
+  EXPECT_LT(open.divergence, 10 * held.divergence + 1e-12);
 }
