@@ -97,6 +97,12 @@ struct Multigrid::Level {
   // only shape the preconditioner, and half the bytes is most of a smoother's cost.
   std::vector<float> xcp, xinv, ycp, yinv;
   Transfer tx, ty; // from the next coarser level to this one
+  // Where lines pay: rows whose cells are tall and thin somewhere (strong coupling along x)
+  // get x-line solves, columns whose cells are wide and flat somewhere get y-line solves,
+  // by parity; a red-black point sweep covers the rest (the near-isotropic refined box).
+  std::vector<int> xrows[2], ycols[2];
+  bool all_rows = false;    // x-lines cover every row
+  bool point_sweep = false; // some cell is on no line
 
   std::size_t id(int i, int j) const {
     return static_cast<std::size_t>(i + 1) + static_cast<std::size_t>(j + 1) * sx;
@@ -117,6 +123,7 @@ struct Multigrid::Level {
         diag[id(i, j)] = Y.w[j] * (X.g[i] + X.g[i + 1]) + X.w[i] * (Y.g[j] + Y.g[j + 1]);
         area[id(i, j)] = X.w[i] * Y.w[j];
       }
+    choose_lines();
     xcp.assign(size, 0.0f);
     xinv.assign(size, 0.0f);
     ycp.assign(size, 0.0f);
@@ -141,6 +148,31 @@ struct Multigrid::Level {
         ycp[id(i, j)] = static_cast<float>(cp);
       }
     }
+  }
+
+  // A cell whose sides differ by more than this ratio couples its neighbours along the long
+  // side (aspect^2) times more strongly than across, where point Gauss-Seidel stalls. On a
+  // coarse SS2 grid, 1.2 / 2 / 4 / no lines took 3.76 / 3.77 / 4.03 / 4.37 PCG iterations.
+  static constexpr double line_aspect = 2.0;
+
+  void choose_lines() {
+    std::vector<char> xrow(ny, 0), ycol(nx, 0);
+    for (int j = 0; j < ny; ++j)
+      for (int i = 0; i < nx; ++i) {
+        xrow[j] |= !X.periodic && Y.w[j] > line_aspect * X.w[i];
+        ycol[i] |= !Y.periodic && X.w[i] > line_aspect * Y.w[j];
+      }
+    for (int j = 0; j < ny; ++j)
+      if (xrow[j])
+        xrows[j % 2].push_back(j);
+    for (int i = 0; i < nx; ++i)
+      if (ycol[i])
+        ycols[i % 2].push_back(i);
+    all_rows = static_cast<int>(xrows[0].size() + xrows[1].size()) == ny;
+    point_sweep = false;
+    for (int j = 0; j < ny && !point_sweep; ++j)
+      for (int i = 0; i < nx && !point_sweep; ++i)
+        point_sweep = !xrow[j] && !ycol[i];
   }
 
   void fill_ghosts(std::vector<double>& v) const {
@@ -217,16 +249,19 @@ struct Multigrid::Level {
   }
 
   void xlines(int parity, bool zero_rest = false) {
+    const std::vector<int>& list = xrows[parity];
+    if (list.empty())
+      return;
     fill_ghosts(x);
     constexpr int G = 4;
-    const int nrows = (ny - parity + 1) / 2; // rows parity, parity + 2, ...
+    const int nrows = static_cast<int>(list.size());
     const int groups = (nrows + G - 1) / G;
 #pragma omp parallel for schedule(static)
     for (int grp = 0; grp < groups; ++grp) {
       int rows[G];
       int m = 0;
       for (int q = 0; q < G && grp * G + q < nrows; ++q)
-        rows[m++] = parity + 2 * (grp * G + q);
+        rows[m++] = list[grp * G + q];
       if (zero_rest) {
         if (m == G)
           xline_group<G, true>(rows);
@@ -245,17 +280,20 @@ struct Multigrid::Level {
   // Columns of one parity solved exactly along y; the sweep runs row by row over all the
   // columns of a block so that memory is read in order.
   void ylines(int parity) {
+    const std::vector<int>& cols = ycols[parity];
+    if (cols.empty())
+      return;
     fill_ghosts(x);
-    const int blocks = std::max(1, std::min(64, nx / 32));
+    const int n = static_cast<int>(cols.size());
+    const int blocks = std::max(1, std::min(64, n / 16));
 #pragma omp parallel for schedule(static)
     for (int blk = 0; blk < blocks; ++blk) {
-      int i0 = static_cast<int>(static_cast<long long>(nx) * blk / blocks);
-      const int i1 = static_cast<int>(static_cast<long long>(nx) * (blk + 1) / blocks);
-      if (i0 % 2 != parity)
-        ++i0;
+      const int c0 = static_cast<int>(static_cast<long long>(n) * blk / blocks);
+      const int c1 = static_cast<int>(static_cast<long long>(n) * (blk + 1) / blocks);
       for (int j = 0; j < ny; ++j) {
         const double gs = Y.g[j];
-        for (int i = i0; i < i1; i += 2) {
+        for (int c = c0; c < c1; ++c) {
+          const int i = cols[c];
           const std::size_t k = id(i, j);
           const double rhs = b[k] + Y.w[j] * (X.g[i] * x[k - 1] + X.g[i + 1] * x[k + 1]);
           const double below = j > 0 ? x[k - sx] : 0.0;
@@ -263,8 +301,8 @@ struct Multigrid::Level {
         }
       }
       for (int j = ny - 2; j >= 0; --j)
-        for (int i = i0; i < i1; i += 2) {
-          const std::size_t k = id(i, j);
+        for (int c = c0; c < c1; ++c) {
+          const std::size_t k = id(cols[c], j);
           x[k] -= ycp[k] * x[k + sx];
         }
     }
@@ -286,35 +324,31 @@ struct Multigrid::Level {
     }
   }
 
-  // The sweeps of one smoothing step; `reverse` runs them backwards (the adjoint).
-  // from_zero: x is taken as 0 on entry (whatever it holds).
+  // The sweeps of one smoothing step; `reverse` runs them backwards (the adjoint), so the
+  // V-cycle stays symmetric. from_zero: x is taken as 0 on entry (whatever it holds).
   void smooth(bool reverse, bool from_zero = false) {
-    if (from_zero && X.periodic)
+    // The first x-line sweep from zero reads no other rows; when the x-lines do not
+    // write every row, the rest must be zeroed first.
+    if (from_zero && !(all_rows && !reverse))
       std::fill(x.begin(), x.end(), 0.0);
-    bool zero = from_zero && !X.periodic; // the first x-line sweep reads no other rows
-    auto xdir = [&](int first) {
-      if (X.periodic)
-        points(first);
-      else
-        xlines(first, zero);
-      zero = false;
-    };
-    auto ydir = [&](int first) {
-      if (Y.periodic)
-        points(first);
-      else
-        ylines(first);
-    };
     if (!reverse) {
-      xdir(0);
-      xdir(1);
-      ydir(0);
-      ydir(1);
+      xlines(0, from_zero);
+      xlines(1);
+      ylines(0);
+      ylines(1);
+      if (point_sweep) {
+        points(0);
+        points(1);
+      }
     } else {
-      ydir(1);
-      ydir(0);
-      xdir(1);
-      xdir(0);
+      if (point_sweep) {
+        points(1);
+        points(0);
+      }
+      ylines(1);
+      ylines(0);
+      xlines(1);
+      xlines(0);
     }
   }
 };
