@@ -91,8 +91,8 @@ Transfer transfer(const LevelAxis& fine, const LevelAxis& coarse) {
 struct Multigrid::Level {
   LevelAxis X, Y;
   int nx = 0, ny = 0, sx = 0;
-  std::vector<double> diag, area; // padded
-  std::vector<double> x, b, r;    // padded
+  std::vector<double> diag, inv_diag, area; // padded
+  std::vector<double> x, b, r;              // padded
   // Thomas factors along rows (x-lines) and columns (y-lines), in single precision: they
   // only shape the preconditioner, and half the bytes is most of a smoother's cost.
   std::vector<float> xcp, xinv, ycp, yinv;
@@ -114,6 +114,7 @@ struct Multigrid::Level {
     sx = nx + 2;
     const std::size_t size = static_cast<std::size_t>(sx) * (ny + 2);
     diag.assign(size, 0.0);
+    inv_diag.assign(size, 0.0);
     area.assign(size, 1.0);
     x.assign(size, 0.0);
     b.assign(size, 0.0);
@@ -121,6 +122,7 @@ struct Multigrid::Level {
     for (int j = 0; j < ny; ++j)
       for (int i = 0; i < nx; ++i) {
         diag[id(i, j)] = Y.w[j] * (X.g[i] + X.g[i + 1]) + X.w[i] * (Y.g[j] + Y.g[j + 1]);
+        inv_diag[id(i, j)] = 1.0 / diag[id(i, j)];
         area[id(i, j)] = X.w[i] * Y.w[j];
       }
     choose_lines();
@@ -308,18 +310,20 @@ struct Multigrid::Level {
     }
   }
 
-  // Point Gauss-Seidel on one colour of the checkerboard (for periodic directions, where
-  // a line would need a cyclic solve).
-  void points(int colour) {
+  // Point Gauss-Seidel on one colour of the checkerboard (where no line is needed, and
+  // along periodic directions, where a line would need a cyclic solve). zero_rest: the
+  // other colour holds zeros (the first sweep from x = 0), so it is not read.
+  void points(int colour, bool zero_rest = false) {
     fill_ghosts(x);
 #pragma omp parallel for schedule(static)
     for (int j = 0; j < ny; ++j) {
       const double wy = Y.w[j], gs = Y.g[j], gn = Y.g[j + 1];
       for (int i = (j + colour) % 2; i < nx; i += 2) {
         const std::size_t k = id(i, j);
-        x[k] = (b[k] + wy * (X.g[i] * x[k - 1] + X.g[i + 1] * x[k + 1]) +
-                X.w[i] * (gs * x[k - sx] + gn * x[k + sx])) /
-               diag[k];
+        x[k] = zero_rest ? b[k] * inv_diag[k]
+                         : (b[k] + wy * (X.g[i] * x[k - 1] + X.g[i + 1] * x[k + 1]) +
+                            X.w[i] * (gs * x[k - sx] + gn * x[k + sx])) *
+                               inv_diag[k];
       }
     }
   }
@@ -327,9 +331,12 @@ struct Multigrid::Level {
   // The sweeps of one smoothing step; `reverse` runs them backwards (the adjoint), so the
   // V-cycle stays symmetric. from_zero: x is taken as 0 on entry (whatever it holds).
   void smooth(bool reverse, bool from_zero = false) {
-    // The first x-line sweep from zero reads no other rows; when the x-lines do not
-    // write every row, the rest must be zeroed first.
-    if (from_zero && !(all_rows && !reverse))
+    // From zero, the first sweep need not read the cells it does not write, and the rest
+    // need no zeroing when that sweep and the next together write every cell: x-lines over
+    // every row, or the two colours of a level with no lines.
+    const bool no_lines =
+        xrows[0].empty() && xrows[1].empty() && ycols[0].empty() && ycols[1].empty();
+    if (from_zero && (reverse || (!all_rows && !no_lines)))
       std::fill(x.begin(), x.end(), 0.0);
     if (!reverse) {
       xlines(0, from_zero);
@@ -337,7 +344,7 @@ struct Multigrid::Level {
       ylines(0);
       ylines(1);
       if (point_sweep) {
-        points(0);
+        points(0, from_zero && no_lines);
         points(1);
       }
     } else {
