@@ -43,6 +43,23 @@ void extend(const Axis& a, bool periodic, std::vector<double>& xf, std::vector<d
     xc[i] = 0.5 * (xf[i] + xf[i + 1]);
 }
 
+// The metrics of one extended axis (see FlowSolver::IWX): entries -2 .. n + 1 at +2.
+void metrics(const std::vector<double>& xf, const std::vector<double>& xc,
+             const std::vector<double>& w, std::vector<double>& iw, std::vector<double>& ig,
+             std::vector<double>& fw) {
+  const std::size_t m = w.size();
+  iw.assign(m, 0.0);
+  ig.assign(m, 0.0);
+  fw.assign(m, 0.0);
+  for (std::size_t k = 0; k < m; ++k) {
+    iw[k] = 1.0 / w[k];
+    if (k + 1 < m) {
+      ig[k] = 1.0 / (xc[k + 1] - xc[k]);
+      fw[k] = (xf[k + 1] - xc[k]) * ig[k];
+    }
+  }
+}
+
 inline double quick(double vel, double a, double b, double c, double d) {
   return vel >= 0.0 ? 0.75 * b + 0.375 * c - 0.125 * a : 0.75 * c + 0.375 * b - 0.125 * d;
 }
@@ -61,6 +78,8 @@ FlowSolver::FlowSolver(Grid grid, FlowParams params, const Shape* shape)
   const int nx = grid_.nx(), ny = grid_.ny();
   extend(grid_.x, grid_.periodic_x, xf_, xc_, wx_);
   extend(grid_.y, grid_.periodic_y, yf_, yc_, wy_);
+  metrics(xf_, xc_, wx_, iwx_, igx_, fwx_);
+  metrics(yf_, yc_, wy_, iwy_, igy_, fwy_);
   u_ = Field(nx + 1, ny);
   v_ = Field(nx, ny + 1);
   p_ = Field(nx, ny);
@@ -198,39 +217,34 @@ void FlowSolver::momentum_rhs(Field& Hu, Field& Hv) const {
   const bool q = params_.convection == Convection::quick;
 #pragma omp parallel for schedule(static)
   for (int j = ulat_.j_lo; j < ulat_.j_hi; ++j) {
+    const double idyu = IWY(j), wn = FWY(j), ws = FWY(j - 1), ign = IGY(j), igs = IGY(j - 1);
     for (int i = ulat_.i_lo; i < ulat_.i_hi; ++i) {
-      const double dxu = XC(i) - XC(i - 1), dyu = WY(j);
+      const double idxu = IGX(i - 1);
       const double ue_t = 0.5 * (u(i, j) + u(i + 1, j)), uw_t = 0.5 * (u(i - 1, j) + u(i, j));
       const double ue = q ? quick(ue_t, u(i - 1, j), u(i, j), u(i + 1, j), u(i + 2, j)) : ue_t;
       const double uw = q ? quick(uw_t, u(i - 2, j), u(i - 1, j), u(i, j), u(i + 1, j)) : uw_t;
-      const double wxi = (XF(i) - XC(i - 1)) / dxu;
+      const double wxi = FWX(i - 1);
       const double vn = (1 - wxi) * v(i - 1, j + 1) + wxi * v(i, j + 1);
       const double vs = (1 - wxi) * v(i - 1, j) + wxi * v(i, j);
-      const double wn = (YF(j + 1) - YC(j)) / (YC(j + 1) - YC(j));
-      const double ws = (YF(j) - YC(j - 1)) / (YC(j) - YC(j - 1));
       const double un_c = (1 - wn) * u(i, j) + wn * u(i, j + 1);
       const double us_c = (1 - ws) * u(i, j - 1) + ws * u(i, j);
       const double un = q ? quick(vn, u(i, j - 1), u(i, j), u(i, j + 1), u(i, j + 2)) : un_c;
       const double us = q ? quick(vs, u(i, j - 2), u(i, j - 1), u(i, j), u(i, j + 1)) : us_c;
-      const double conv = (ue_t * ue - uw_t * uw) / dxu + (vn * un - vs * us) / dyu;
+      const double conv = (ue_t * ue - uw_t * uw) * idxu + (vn * un - vs * us) * idyu;
       const double diff =
-          nu * ((u(i + 1, j) - u(i, j)) / WX(i) - (u(i, j) - u(i - 1, j)) / WX(i - 1)) / dxu +
-          nu *
-              ((u(i, j + 1) - u(i, j)) / (YC(j + 1) - YC(j)) -
-               (u(i, j) - u(i, j - 1)) / (YC(j) - YC(j - 1))) /
-              dyu;
+          nu * ((u(i + 1, j) - u(i, j)) * IWX(i) - (u(i, j) - u(i - 1, j)) * IWX(i - 1)) * idxu +
+          nu * ((u(i, j + 1) - u(i, j)) * ign - (u(i, j) - u(i, j - 1)) * igs) * idyu;
       Hu(i, j) = diff - conv;
     }
   }
 #pragma omp parallel for schedule(static)
   for (int j = vlat_.j_lo; j < vlat_.j_hi; ++j) {
+    const double idyv = IGY(j - 1), wy = FWY(j - 1), iwn = IWY(j), iws = IWY(j - 1);
     for (int i = vlat_.i_lo; i < vlat_.i_hi; ++i) {
-      const double dxv = WX(i), dyv = YC(j) - YC(j - 1);
-      const double wy = (YF(j) - YC(j - 1)) / dyv;
+      const double idxv = IWX(i);
       const double ue = (1 - wy) * u(i + 1, j - 1) + wy * u(i + 1, j);
       const double uw = (1 - wy) * u(i, j - 1) + wy * u(i, j);
-      const double we = (XF(i + 1) - XC(i)) / (XC(i + 1) - XC(i));
-      const double ww = (XF(i) - XC(i - 1)) / (XC(i) - XC(i - 1));
+      const double we = FWX(i), ww = FWX(i - 1);
       const double ve_c = (1 - we) * v(i, j) + we * v(i + 1, j);
       const double vw_c = (1 - ww) * v(i - 1, j) + ww * v(i, j);
       const double ve = q ? quick(ue, v(i - 1, j), v(i, j), v(i + 1, j), v(i + 2, j)) : ve_c;
@@ -238,13 +252,10 @@ void FlowSolver::momentum_rhs(Field& Hu, Field& Hv) const {
       const double vn_t = 0.5 * (v(i, j) + v(i, j + 1)), vs_t = 0.5 * (v(i, j - 1) + v(i, j));
       const double vn = q ? quick(vn_t, v(i, j - 1), v(i, j), v(i, j + 1), v(i, j + 2)) : vn_t;
       const double vs = q ? quick(vs_t, v(i, j - 2), v(i, j - 1), v(i, j), v(i, j + 1)) : vs_t;
-      const double conv = (ue * ve - uw * vw) / dxv + (vn_t * vn - vs_t * vs) / dyv;
+      const double conv = (ue * ve - uw * vw) * idxv + (vn_t * vn - vs_t * vs) * idyv;
       const double diff =
-          nu *
-              ((v(i + 1, j) - v(i, j)) / (XC(i + 1) - XC(i)) -
-               (v(i, j) - v(i - 1, j)) / (XC(i) - XC(i - 1))) /
-              dxv +
-          nu * ((v(i, j + 1) - v(i, j)) / WY(j) - (v(i, j) - v(i, j - 1)) / WY(j - 1)) / dyv;
+          nu * ((v(i + 1, j) - v(i, j)) * IGX(i) - (v(i, j) - v(i - 1, j)) * IGX(i - 1)) * idxv +
+          nu * ((v(i, j + 1) - v(i, j)) * iwn - (v(i, j) - v(i, j - 1)) * iws) * idyv;
       Hv(i, j) = diff - conv;
     }
   }

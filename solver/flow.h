@@ -110,6 +110,16 @@ private:
   double YF(int j) const { return yf_[j + 2]; }
   double YC(int j) const { return yc_[j + 2]; }
   double WY(int j) const { return wy_[j + 2]; }
+  // Stencil metrics computed once, so the momentum kernels multiply instead of divide:
+  // 1 / width, 1 / (distance from centre i to centre i + 1), and the fraction of that
+  // distance from centre i to face i + 1 (per axis, same +2 offset).
+  std::vector<double> iwx_, igx_, fwx_, iwy_, igy_, fwy_;
+  double IWX(int i) const { return iwx_[i + 2]; }
+  double IGX(int i) const { return igx_[i + 2]; }
+  double FWX(int i) const { return fwx_[i + 2]; }
+  double IWY(int j) const { return iwy_[j + 2]; }
+  double IGY(int j) const { return igy_[j + 2]; }
+  double FWY(int j) const { return fwy_[j + 2]; }
 
   Lattice ulat_, vlat_, plat_;
   Field u_, v_, p_, us_, vs_, Hu_, Hv_, Hu_old_, Hv_old_;
