@@ -130,11 +130,11 @@ void FlowSolver::subtract_gradient_of_rhs(double dt) {
 #pragma omp parallel for schedule(static)
   for (int j = ulat_.j_lo; j < ulat_.j_hi; ++j)
     for (int i = ulat_.i_lo; i < ulat_.i_hi; ++i)
-      u_(i, j) -= dt * (phi(i, j) - phi(i - 1, j)) / (XC(i) - XC(i - 1));
+      u_(i, j) -= dt * (phi(i, j) - phi(i - 1, j)) * IGX(i - 1);
 #pragma omp parallel for schedule(static)
   for (int j = vlat_.j_lo; j < vlat_.j_hi; ++j)
     for (int i = vlat_.i_lo; i < vlat_.i_hi; ++i)
-      v_(i, j) -= dt * (phi(i, j) - phi(i, j - 1)) / (YC(j) - YC(j - 1));
+      v_(i, j) -= dt * (phi(i, j) - phi(i, j - 1)) * IGY(j - 1);
 }
 
 double FlowSolver::side_normal_velocity(double t) const {
@@ -265,6 +265,7 @@ StepStats FlowSolver::step(const Pose& pose) {
   const int nx = grid_.nx(), ny = grid_.ny();
   // Time as n dt, not a running sum, so long runs and resumed runs agree to the bit.
   const double dt = params_.dt, t_new = static_cast<double>(n_ + 1) * dt;
+  const double idt = 1.0 / dt;
   auto t0 = Clock::now();
   momentum_rhs(Hu_, Hv_);
   const double a = have_old_ ? 1.5 : 1.0, b = have_old_ ? -0.5 : 0.0;
@@ -328,7 +329,7 @@ StepStats FlowSolver::step(const Pose& pose) {
   for (int j = 0; j < ny; ++j)
     for (int i = 0; i < nx; ++i)
       rhs_[i + static_cast<std::size_t>(j) * nx] =
-          ((us_(i + 1, j) - us_(i, j)) / WX(i) + (vs_(i, j + 1) - vs_(i, j)) / WY(j)) / dt;
+          ((us_(i + 1, j) - us_(i, j)) * IWX(i) + (vs_(i, j + 1) - vs_(i, j)) * IWY(j)) * idt;
   timing_.other += seconds_since(t0);
   t0 = Clock::now();
   poisson_.solve(rhs_);
@@ -355,7 +356,7 @@ StepStats FlowSolver::step(const Pose& pose) {
     for (int j = 0; j < ny; ++j)
       for (int i = 0; i < nx; ++i)
         rhs_[i + static_cast<std::size_t>(j) * nx] =
-            ((u_(i + 1, j) - u_(i, j)) / WX(i) + (v_(i, j + 1) - v_(i, j)) / WY(j)) / dt;
+            ((u_(i + 1, j) - u_(i, j)) * IWX(i) + (v_(i, j + 1) - v_(i, j)) * IWY(j)) * idt;
     poisson_.solve(rhs_, false);
     timing_.poisson += seconds_since(t0);
     t0 = Clock::now();
@@ -378,10 +379,10 @@ StepStats FlowSolver::step(const Pose& pose) {
   for (int j = 0; j < ny; ++j)
     for (int i = 0; i < nx; ++i) {
       const double uc = 0.5 * (u_(i, j) + u_(i + 1, j)), vc = 0.5 * (v_(i, j) + v_(i, j + 1));
-      const double c = (std::abs(uc) / WX(i) + std::abs(vc) / WY(j)) * dt;
+      const double c = (std::abs(uc) * IWX(i) + std::abs(vc) * IWY(j)) * dt;
       cfl = std::max(cfl, std::isfinite(c) ? c : 1e300);
       div = std::max(
-          div, std::abs((u_(i + 1, j) - u_(i, j)) / WX(i) + (v_(i, j + 1) - v_(i, j)) / WY(j)));
+          div, std::abs((u_(i + 1, j) - u_(i, j)) * IWX(i) + (v_(i, j + 1) - v_(i, j)) * IWY(j)));
     }
   st.cfl = cfl;
   st.max_divergence = div;
