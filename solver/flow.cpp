@@ -269,16 +269,22 @@ StepStats FlowSolver::step(const Pose& pose) {
   auto t0 = Clock::now();
   momentum_rhs(Hu_, Hv_);
   const double a = have_old_ ? 1.5 : 1.0, b = have_old_ ? -0.5 : 0.0;
-  us_ = u_;
-  vs_ = v_;
+  // The intermediate velocity: AB2 on the nodes the solver updates, a copy of the rest
+  // (boundary and ghost values), in one parallel pass over the whole array.
+  auto advance = [&](Field& out, const Field& in, const Field& H, const Field& H_old,
+                     const Lattice& lat) {
+    const int g = 2, ni = in.ni(), nj = in.nj();
 #pragma omp parallel for schedule(static)
-  for (int j = ulat_.j_lo; j < ulat_.j_hi; ++j)
-    for (int i = ulat_.i_lo; i < ulat_.i_hi; ++i)
-      us_(i, j) = u_(i, j) + dt * (a * Hu_(i, j) + b * Hu_old_(i, j));
-#pragma omp parallel for schedule(static)
-  for (int j = vlat_.j_lo; j < vlat_.j_hi; ++j)
-    for (int i = vlat_.i_lo; i < vlat_.i_hi; ++i)
-      vs_(i, j) = v_(i, j) + dt * (a * Hv_(i, j) + b * Hv_old_(i, j));
+    for (int j = -g; j < nj + g; ++j) {
+      const bool row = j >= lat.j_lo && j < lat.j_hi;
+      for (int i = -g; i < ni + g; ++i)
+        out(i, j) = row && i >= lat.i_lo && i < lat.i_hi
+                        ? in(i, j) + dt * (a * H(i, j) + b * H_old(i, j))
+                        : in(i, j);
+    }
+  };
+  advance(us_, u_, Hu_, Hu_old_, ulat_);
+  advance(vs_, v_, Hv_, Hv_old_, vlat_);
   const Vec2 U = params_.freestream(t_new);
   if (!grid_.periodic_x) {
     // Convective outflow du/dt + U du/dx = 0, then a uniform correction so that the
@@ -339,8 +345,8 @@ StepStats FlowSolver::step(const Pose& pose) {
   for (int j = 0; j < ny; ++j)
     for (int i = 0; i < nx; ++i)
       p_(i, j) = rhs_[i + static_cast<std::size_t>(j) * nx];
-  u_ = us_;
-  v_ = vs_;
+  std::swap(u_, us_); // us_ is scratch until the next step rebuilds it
+  std::swap(v_, vs_);
   subtract_gradient_of_rhs(dt);
   // Iterated direct forcing: the projection moves the velocity at the forcing nodes by
   // dt grad p, a slip error of O(dt). Each correction re-imposes the body's velocity and

@@ -507,6 +507,7 @@ MultigridStats Multigrid::solve(const std::vector<double>& b, std::vector<double
   std::vector<double>& z = L.x;
   std::vector<double>& xs = z_;
   double bmax = 0.0;
+#pragma omp parallel for reduction(max : bmax) schedule(static)
   for (int j = 0; j < ny; ++j)
     for (int i = 0; i < nx; ++i) {
       xs[L.id(i, j)] = x[cell(i, j)];
@@ -583,6 +584,7 @@ MultigridStats Multigrid::solve(const std::vector<double>& b, std::vector<double
       rz = rz_new;
     }
   }
+#pragma omp parallel for schedule(static)
   for (int j = 0; j < ny; ++j)
     for (int i = 0; i < nx; ++i)
       x[cell(i, j)] = xs[L.id(i, j)];

@@ -18,6 +18,23 @@ struct PoissonSolver::Impl {
   std::unique_ptr<Multigrid> mg;
   std::vector<double> mg_b, mg_x; // mg_x: the last solution, the next warm start
   std::vector<double> mg_inc;     // solves from zero (pressure increments)
+  std::vector<double> row_sums;   // for sums in a fixed order (any thread count, same bits)
+  double total_area = 0.0;
+
+  // sum over cells of f(k) * area[k]: rows in parallel, then added in row order.
+  template <class F> double area_sum(const F& f) {
+#pragma omp parallel for schedule(static)
+    for (int j = 0; j < ny; ++j) {
+      double s = 0.0;
+      for (int k = j * nx; k < (j + 1) * nx; ++k)
+        s += f(k) * area[k];
+      row_sums[j] = s;
+    }
+    double s = 0.0;
+    for (int j = 0; j < ny; ++j)
+      s += row_sums[j];
+    return s;
+  }
 };
 
 PoissonSolver::PoissonSolver(const Grid& g, PoissonOptions options)
@@ -28,6 +45,7 @@ PoissonSolver::PoissonSolver(const Grid& g, PoissonOptions options)
   m.ny = g.ny();
   const int n = m.nx * m.ny;
   m.area.resize(n);
+  m.row_sums.assign(m.ny, 0.0);
   if (options_.method == PoissonMethod::multigrid) {
     for (int j = 0; j < m.ny; ++j)
       for (int i = 0; i < m.nx; ++i)
@@ -99,13 +117,12 @@ void PoissonSolver::set_warm_start(const std::vector<double>& x) {
 void PoissonSolver::solve(std::vector<double>& r, bool warm) {
   Impl& m = *impl_;
   const int n = m.nx * m.ny;
-  double net = 0.0, total_area = 0.0;
-  for (int k = 0; k < n; ++k) {
-    net += r[k] * m.area[k];
-    total_area += m.area[k];
-  }
-  const double mean_source = net / total_area;
+  if (m.total_area == 0.0)
+    m.total_area = m.area_sum([](int) { return 1.0; });
+  const double mean_source = m.area_sum([&](int k) { return r[k]; }) / m.total_area;
+  std::vector<double>* solution = nullptr;
   if (m.mg) {
+#pragma omp parallel for schedule(static)
     for (int k = 0; k < n; ++k)
       m.mg_b[k] = -(r[k] - mean_source) * m.area[k];
     if (!warm) {
@@ -119,23 +136,17 @@ void PoissonSolver::solve(std::vector<double>& r, bool warm) {
       throw std::runtime_error("pressure Poisson: multigrid did not converge in " +
                                std::to_string(st.iterations) + " iterations (residual " +
                                std::to_string(st.residual) + ")");
-    double mean = 0.0;
+    solution = &x;
+  } else {
     for (int k = 0; k < n; ++k)
-      mean += x[k] * m.area[k];
-    mean /= total_area;
-    for (int k = 0; k < n; ++k)
-      r[k] = x[k] - mean;
-    return;
+      m.b[k] = -(r[k] - mean_source) * m.area[k];
+    m.x = m.llt.solve(m.b);
   }
+  auto value = [&](int k) { return solution ? (*solution)[k] : m.x[k]; };
+  const double mean = m.area_sum(value) / m.total_area;
+#pragma omp parallel for schedule(static)
   for (int k = 0; k < n; ++k)
-    m.b[k] = -(r[k] - mean_source) * m.area[k];
-  m.x = m.llt.solve(m.b);
-  double mean = 0.0;
-  for (int k = 0; k < n; ++k)
-    mean += m.x[k] * m.area[k];
-  mean /= total_area;
-  for (int k = 0; k < n; ++k)
-    r[k] = m.x[k] - mean;
+    r[k] = value(k) - mean;
 }
 
 } // namespace wap
