@@ -97,12 +97,11 @@ struct Multigrid::Level {
   // only shape the preconditioner, and half the bytes is most of a smoother's cost.
   std::vector<float> xcp, xinv, ycp, yinv;
   Transfer tx, ty; // from the next coarser level to this one
-  // Where lines pay: rows whose cells are tall and thin somewhere (strong coupling along x)
-  // get x-line solves, columns whose cells are wide and flat somewhere get y-line solves,
-  // by parity; a red-black point sweep covers the rest (the near-isotropic refined box).
+  // The rows that get x-line solves and the columns that get y-line solves, by parity,
+  // and whether a red-black point sweep follows (see choose_lines).
   std::vector<int> xrows[2], ycols[2];
-  bool all_rows = false;    // x-lines cover every row
-  bool point_sweep = false; // some cell is on no line
+  bool all_rows = false; // x-lines cover every row
+  bool point_sweep = false;
 
   std::size_t id(int i, int j) const {
     return static_cast<std::size_t>(i + 1) + static_cast<std::size_t>(j + 1) * sx;
@@ -153,28 +152,27 @@ struct Multigrid::Level {
   }
 
   // A cell whose sides differ by more than this ratio couples its neighbours along the long
-  // side (aspect^2) times more strongly than across, where point Gauss-Seidel stalls. On a
-  // coarse SS2 grid, 1.2 / 2 / 4 / no lines took 3.76 / 3.77 / 4.03 / 4.37 PCG iterations.
+  // side (aspect^2) times more strongly than across, where point Gauss-Seidel stalls.
   static constexpr double line_aspect = 2.0;
 
+  // A level with any such cell gets zebra lines along every row and every column (not
+  // only through the anisotropic cells: on a coarse SS2 grid lines through just those rows
+  // and columns, with points elsewhere, took 3.77 PCG iterations per step instead of 2.70
+  // and were 11 % slower); a level without any (a uniform grid) gets red-black points,
+  // a quarter of the line sweeps' work. Periodic axes take points instead of lines.
   void choose_lines() {
-    std::vector<char> xrow(ny, 0), ycol(nx, 0);
-    for (int j = 0; j < ny; ++j)
-      for (int i = 0; i < nx; ++i) {
-        xrow[j] |= !X.periodic && Y.w[j] > line_aspect * X.w[i];
-        ycol[i] |= !Y.periodic && X.w[i] > line_aspect * Y.w[j];
-      }
-    for (int j = 0; j < ny; ++j)
-      if (xrow[j])
+    bool anisotropic = false;
+    for (int j = 0; j < ny && !anisotropic; ++j)
+      for (int i = 0; i < nx && !anisotropic; ++i)
+        anisotropic = Y.w[j] > line_aspect * X.w[i] || X.w[i] > line_aspect * Y.w[j];
+    if (anisotropic && !X.periodic)
+      for (int j = 0; j < ny; ++j)
         xrows[j % 2].push_back(j);
-    for (int i = 0; i < nx; ++i)
-      if (ycol[i])
+    if (anisotropic && !Y.periodic)
+      for (int i = 0; i < nx; ++i)
         ycols[i % 2].push_back(i);
     all_rows = static_cast<int>(xrows[0].size() + xrows[1].size()) == ny;
-    point_sweep = false;
-    for (int j = 0; j < ny && !point_sweep; ++j)
-      for (int i = 0; i < nx && !point_sweep; ++i)
-        point_sweep = !xrow[j] && !ycol[i];
+    point_sweep = !anisotropic || X.periodic || Y.periodic;
   }
 
   void fill_ghosts(std::vector<double>& v) const {

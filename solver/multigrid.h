@@ -4,10 +4,10 @@
 //
 // Why this shape: the matrix never changes (the immersed boundary acts on velocities), so
 // the hierarchy is built once. Cells of the stretched far field reach aspect ratios of 10-20
-// next to the refined box, where point smoothers stall; there zebra line relaxation
-// (tridiagonal solves along the rows, then the columns, that hold such cells; factors
-// computed once) smooths the anisotropy, and a red-black point sweep smooths the rest, which
-// in the near-isotropic refined box costs a quarter of the line sweeps. Coarse levels merge 2 x 2
+// next to the refined box, where point smoothers stall: on such levels zebra line
+// relaxation in both directions (tridiagonal solves along rows, then columns; factors
+// computed once) smooths any anisotropy; levels without it (uniform grids) take red-black
+// point Gauss-Seidel, a quarter of the work. Coarse levels merge 2 x 2
 // cells and rediscretise on the coarse stretched grid; transfers are cell-centred bilinear
 // interpolation and its transpose; the coarsest level is solved exactly (CHOLMOD). The V-cycle is
 // symmetric (the post-smoother runs the pre-smoother's sweeps in reverse order), as CG requires.
