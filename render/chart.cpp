@@ -101,6 +101,20 @@ void render_figure(const FigureSpec& f, const std::string& png_path) {
   if (f.legend_left)
     chart->GetLegend()->SetHorizontalAlignment(vtkChartLegend::LEFT);
   std::vector<vtkSmartPointer<vtkTable>> keep;
+  const bool any = std::any_of(f.series.begin(), f.series.end(),
+                               [](const Series& s) { return !s.x.empty(); });
+  if (!any) {
+    // VTK draws neither axes nor title for a chart without plots: give it one invisible
+    // point, and say under the title why the chart is empty.
+    chart->SetTitle(f.title + "\n(" + f.empty_note + ")");
+    auto t = table_of({0.5}, {0.5});
+    keep.push_back(t);
+    vtkPlot* none = chart->AddPlot(vtkChart::POINTS);
+    none->SetInputData(t, 0, 1);
+    none->SetColor(255, 255, 255, 0);
+    none->SetLegendVisibility(false);
+    chart->SetShowLegend(false);
+  }
   for (const Series& s : f.series) {
     if (s.x.empty())
       continue;

@@ -24,6 +24,7 @@ struct FigureSpec {
   std::array<double, 2> xrange{0, 0}, yrange{0, 0}; // {0, 0}: automatic
   bool legend = true;
   bool legend_left = false; // top-left instead of top-right
+  std::string empty_note = "no data"; // under the title when no series has a point
 };
 
 // Throws std::runtime_error if the PNG cannot be written.

@@ -234,6 +234,10 @@ fs::path write_report(const fs::path& dir, const ReportOptions& o) {
   }
 
   // 4. Mean C_T against f_theta/f_eff per sea state: bars over realizations, mean markers.
+  // Statistics are per complete period after the transient; a run shorter than that has
+  // none, and the charts say so rather than come out blank.
+  const std::string no_cycles =
+      "no run has a complete averaging period (T = 37.5) after its transient";
   std::map<std::string, std::map<double, std::vector<const Row*>>> by;
   for (const Row& r : rows)
     if (r.forcing == "bimodal" && r.status == "finished" && std::isfinite(r.CT))
@@ -243,6 +247,7 @@ fs::path write_report(const fs::path& dir, const ReportOptions& o) {
     csv << "sea_state,f_ratio,CT_mean,CT_min,CT_max,theta0_mean,theta0_min,theta0_max,St_w,n\n";
     FigureSpec f;
     f.title = "Mean thrust against spring tuning";
+    f.empty_note = no_cycles;
     f.xlabel = "f_theta / f_eff";
     f.ylabel = "mean C_T";
     int k = 0;
@@ -337,6 +342,7 @@ fs::path write_report(const fs::path& dir, const ReportOptions& o) {
     peaks("unimodal", uni);
     FigureSpec f5;
     f5.title = "Peak thrust: bimodal against unimodal forcing";
+    f5.empty_note = no_cycles;
     f5.xlabel = "St_w";
     f5.ylabel = "max over f_theta/f_eff of mean C_T";
     f5.series = {bi};
@@ -351,6 +357,7 @@ fs::path write_report(const fs::path& dir, const ReportOptions& o) {
                         "energy, peak at f_eff) forcing; bars span the realizations.");
     FigureSpec f6;
     f6.title = "Peak thrust against St_w";
+    f6.empty_note = no_cycles;
     f6.xlabel = "St_w";
     f6.ylabel = "peak mean C_T";
     f6.xrange = {0.0, 0.5};
@@ -378,6 +385,7 @@ fs::path write_report(const fs::path& dir, const ReportOptions& o) {
   {
     FigureSpec f;
     f.title = "Pitch amplitude against St_w";
+    f.empty_note = no_cycles;
     f.xlabel = "St_w  (columns: sea states; colours: f_theta/f_eff)";
     f.ylabel = "theta0 (rad)";
     f.xrange = {0.0, 0.5};

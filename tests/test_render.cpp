@@ -90,3 +90,19 @@ TEST(Render, ChartWithErrorBarsAndLegend) {
   render_figure(f, out.string());
   EXPECT_GT(std::filesystem::file_size(out), 5000u);
 }
+
+TEST(Render, ChartWithoutDataStillDrawsAxesAndSaysWhy) {
+  // VTK draws nothing at all for a chart without plots (a blank white PNG of this size is
+  // about 3 kB); the chart must keep its axes and show the note.
+  FigureSpec f;
+  f.title = "empty chart";
+  f.xlabel = "St_w";
+  f.ylabel = "peak mean C_T";
+  f.empty_note = "no run has a complete averaging period";
+  Series s;
+  s.label = "bimodal";
+  f.series.push_back(s);
+  const auto out = std::filesystem::temp_directory_path() / "wap_chart_empty.png";
+  render_figure(f, out.string());
+  EXPECT_GT(std::filesystem::file_size(out), 10000u);
+}
