@@ -340,6 +340,8 @@ fs::path write_report(const fs::path& dir, const ReportOptions& o) {
     uni.marker = 4;
     peaks("bimodal", bi);
     peaks("unimodal", uni);
+    const bool ran_unimodal =
+        std::any_of(rows.begin(), rows.end(), [](const Row& r) { return r.forcing == "unimodal"; });
     FigureSpec f5;
     f5.title = "Peak thrust: bimodal against unimodal forcing";
     f5.empty_note = no_cycles;
@@ -351,10 +353,13 @@ fs::path write_report(const fs::path& dir, const ReportOptions& o) {
     render::render_figure(f5, (out / "unimodal_vs_bimodal.png").string());
     body << figure_html(
         "unimodal_vs_bimodal_f", "unimodal_vs_bimodal.png", "peaks.csv",
-        uni.x.empty() ? "Peak C_T against St_w for bimodal forcing. This study ran no unimodal "
-                        "cases (add \"unimodal\" to study.forcings for the comparison)."
-                      : "Peak C_T against St_w, bimodal against unimodal (Bretschneider, same "
-                        "energy, peak at f_eff) forcing; bars span the realizations.");
+        !uni.x.empty() ? "Peak C_T against St_w, bimodal against unimodal (Bretschneider, same "
+                         "energy, peak at f_eff) forcing; bars span the realizations."
+        : ran_unimodal
+            ? "Peak C_T against St_w for bimodal forcing. The unimodal cases of this study "
+              "have no complete averaging period, so no peak C_T."
+            : "Peak C_T against St_w for bimodal forcing. This study ran no unimodal "
+              "cases (add \"unimodal\" to study.forcings for the comparison).");
     FigureSpec f6;
     f6.title = "Peak thrust against St_w";
     f6.empty_note = no_cycles;
