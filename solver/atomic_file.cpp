@@ -6,6 +6,7 @@
 #include <stdexcept>
 #include <string>
 #include <unistd.h>
+#include <vector>
 
 namespace wap {
 
@@ -29,6 +30,21 @@ void write_file_atomic(const std::filesystem::path& path, std::string_view conte
     std::remove(tmp.c_str());
     throw std::runtime_error("cannot write " + path.string() + ": " + ec.message());
   }
+}
+
+void remove_stale_temporaries(const std::filesystem::path& dir) {
+  std::error_code ec;
+  std::vector<std::filesystem::path> stale;
+  for (const auto& e : std::filesystem::directory_iterator(dir, ec)) {
+    // The names write_file_atomic makes: the target's name, ".tmp.", a process id.
+    const std::string name = e.path().filename().string();
+    const auto k = name.rfind(".tmp.");
+    if (k != std::string::npos && k + 5 < name.size() &&
+        name.find_first_not_of("0123456789", k + 5) == std::string::npos)
+      stale.push_back(e.path());
+  }
+  for (const auto& p : stale)
+    std::filesystem::remove(p, ec);
 }
 
 } // namespace wap

@@ -11,4 +11,9 @@ namespace wap {
 // disk or an unwritable folder; the temporary file is removed then.
 void write_file_atomic(const std::filesystem::path& path, std::string_view content);
 
+// Removes the temporary files that write_file_atomic leaves in `dir` when the process is
+// killed between writing and renaming (a missing folder is not an error). A resumed run
+// calls it, so that its directory ends up as an uninterrupted run's would.
+void remove_stale_temporaries(const std::filesystem::path& dir);
+
 } // namespace wap

@@ -158,6 +158,9 @@ int run_wap(const CaseConfig& c, const fs::path& out, const RunControl& control)
     fs::remove_all(ck_dir, ec);
     write_file_atomic(out / "case.toml", resolved.str());
   }
+  // A kill between writing and renaming an output leaves its temporary file behind.
+  for (const fs::path& d : {out, out / "fields", out / "body", ck_dir})
+    remove_stale_temporaries(d);
   std::ofstream log(out / "log.txt", control.resume ? std::ios::app : std::ios::trunc);
   const auto wall0 = std::chrono::steady_clock::now();
   FlowSolver flow(grid, fp, shape.get());
@@ -393,9 +396,9 @@ int run_wap(const CaseConfig& c, const fs::path& out, const RunControl& control)
       {"wall_s", wall},
       // this session's (a resumed run counts anew), like the wall time
       {"pressure_iterations_per_fluid_step",
-       r.iterations > fluid_steps_at_start ? double(flow.poisson().total_iterations()) /
-                                                 double(r.iterations - fluid_steps_at_start)
-                                           : 0.0},
+       r.iterations > fluid_steps_at_start
+           ? double(flow.poisson().total_iterations()) / double(r.iterations - fluid_steps_at_start)
+           : 0.0},
       {"threads", thread_count()},
       {"ns_per_cell_step", r.step > 0 ? 1e9 * wall / (double(r.iterations) * grid.cells()) : 0.0}};
   write_file_atomic(out / "metrics.json", m.dump(2) + "\n");

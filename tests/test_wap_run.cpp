@@ -1,3 +1,4 @@
+#include "atomic_file.h"
 #include "error.h"
 #include "wap_run.h"
 
@@ -127,4 +128,19 @@ t_end = 6.0
   EXPECT_LT(theta_min, 0.05); // it did swing back
   EXPECT_LE(theta_max, 0.1 + 1e-6);
   fs::remove_all(dir);
+}
+
+TEST(AtomicFile, StaleTemporariesOfAKilledWriteAreRemovedAndNothingElse) {
+  const auto dir =
+      std::filesystem::temp_directory_path() / ("wap_stale_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  for (const char* name : {"000003.vtr.tmp.30639", "000003.vtr", "notes.tmp.x1", "a.tmp."})
+    std::ofstream(dir / name) << "x";
+  remove_stale_temporaries(dir);
+  EXPECT_FALSE(std::filesystem::exists(dir / "000003.vtr.tmp.30639"));
+  EXPECT_TRUE(std::filesystem::exists(dir / "000003.vtr"));
+  EXPECT_TRUE(std::filesystem::exists(dir / "notes.tmp.x1"));
+  EXPECT_TRUE(std::filesystem::exists(dir / "a.tmp."));
+  remove_stale_temporaries(dir / "missing"); // no folder: nothing to do, no error
+  std::filesystem::remove_all(dir);
 }
