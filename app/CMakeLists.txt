@@ -5,6 +5,7 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_
 add_executable(wap
   main.cpp
   cmd_bench.cpp
+  cmd_compare.cpp
   cmd_demo.cpp
   cmd_levbm.cpp
   cmd_render.cpp

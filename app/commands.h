@@ -15,5 +15,6 @@ Action add_report(CLI::App& app);
 Action add_study(CLI::App& app);
 Action add_render(CLI::App& app);
 Action add_bench(CLI::App& app);
+Action add_compare(CLI::App& app);
 
 } // namespace wap::cli

@@ -29,6 +29,7 @@ int main(int argc, char** argv) {
   add(wap::cli::add_report);
   add(wap::cli::add_demo);
   add(wap::cli::add_bench);
+  add(wap::cli::add_compare);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -7,16 +7,21 @@ add_library(wap_solver STATIC
   control_volume.cpp
   forces.cpp
   flow_case.cpp
+  foil_flow.cpp
   grid.cpp
   immersed_boundary.cpp
   pitch.cpp
   motion_path.cpp
   multigrid.cpp
+  ogrid.cpp
+  ogrid_flow.cpp
+  ogrid_poisson.cpp
   poisson.cpp
   run.cpp
   case_config.cpp
   config_reader.cpp
   heave.cpp
+  history_compare.cpp
   lev_model.cpp
   metrics.cpp
   sea_state.cpp
@@ -32,8 +37,11 @@ find_package(OpenMP)
 find_library(CHOLMOD_LIBRARY cholmod REQUIRED)
 find_path(CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse REQUIRED)
 target_include_directories(wap_solver PUBLIC ${CHOLMOD_INCLUDE_DIR})
+find_library(FFTW3_LIBRARY fftw3 REQUIRED)
+find_path(FFTW3_INCLUDE_DIR fftw3.h REQUIRED)
+target_include_directories(wap_solver PRIVATE ${FFTW3_INCLUDE_DIR})
 target_link_libraries(wap_solver PUBLIC tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json
-  Eigen3::Eigen ${CHOLMOD_LIBRARY})
+  Eigen3::Eigen ${CHOLMOD_LIBRARY} ${FFTW3_LIBRARY})
 if(OpenMP_CXX_FOUND)
   target_link_libraries(wap_solver PUBLIC OpenMP::OpenMP_CXX)
 else() # serial build (e.g. clang without libomp): the pragmas are ignored

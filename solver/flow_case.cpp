@@ -42,6 +42,7 @@ FlowCase read_flow_case(TableReader& root) {
     c.pressure_solver = f.text("pressure_solver", c.pressure_solver, {"multigrid", "direct"});
     c.pressure_tolerance = f.number("pressure_tolerance", c.pressure_tolerance, {1e-14, 1e-2});
     c.ib_corrections = static_cast<int>(f.integer("ib_corrections", c.ib_corrections, 0, 10));
+    c.solver = f.text("solver", c.solver, {"cartesian", "ogrid"});
     f.finish();
     if (c.nu == 0.0 && std::hypot(c.u_inf, c.v_inf) == 0.0)
       throw InputError(f.where("nu") + " must be > 0 when the free stream is zero");
@@ -94,6 +95,28 @@ FlowCase read_flow_case(TableReader& root) {
     b.finish();
     if (c.shape == "polygon" && c.polygon_file.empty())
       throw InputError(b.where("polygon_file") + " is needed for shape = 'polygon'");
+  }
+  if (c.solver == "ogrid" && c.shape != "ellipse")
+    throw InputError(root.where("flow") + ".solver = 'ogrid' needs body.shape = 'ellipse' (the "
+                     "O-grid is built in the ellipse's elliptic coordinates)");
+  {
+    TableReader o = root.section("ogrid");
+    OGridSpec& g = c.ogrid;
+    g.around = static_cast<int>(o.integer("around", g.around, 16, 8192));
+    if (g.around % 2 != 0)
+      throw InputError(o.where("around") + " must be even (a real FFT round the body)");
+    g.wall_spacing = o.number("wall_spacing", g.wall_spacing, {1e-5, 0.2});
+    g.growth = o.number("growth", g.growth, {1.0, 1.5});
+    g.aspect = o.number("aspect", g.aspect, {0.25, 5.0});
+    g.far_field = o.number("far_field", g.far_field, {2.0, 1000.0});
+    c.ogrid_sample_dx = o.number("sample_dx", c.ogrid_sample_dx, {1e-4, 1.0});
+    o.finish();
+    if (c.solver == "ogrid") {
+      if (!(c.thickness < c.chord))
+        throw InputError(root.where("body") + ".thickness must be < body.chord for the O-grid");
+      if (!(g.far_field > c.chord))
+        throw InputError(o.where("far_field") + " must exceed the chord");
+    }
   }
   {
     TableReader m = root.section("motion");
@@ -181,7 +204,15 @@ void write_flow_case(const FlowCase& c, toml::table& root) {
                                             {"perturbation", c.perturbation},
                                             {"pressure_solver", c.pressure_solver},
                                             {"pressure_tolerance", c.pressure_tolerance},
-                                            {"ib_corrections", c.ib_corrections}});
+                                            {"ib_corrections", c.ib_corrections},
+                                            {"solver", c.solver}});
+  if (c.solver == "ogrid")
+    root.insert_or_assign("ogrid", toml::table{{"around", c.ogrid.around},
+                                               {"wall_spacing", c.ogrid.wall_spacing},
+                                               {"growth", c.ogrid.growth},
+                                               {"aspect", c.ogrid.aspect},
+                                               {"far_field", c.ogrid.far_field},
+                                               {"sample_dx", c.ogrid_sample_dx}});
   root.insert_or_assign("domain", toml::table{{"x_min", c.x_min},
                                               {"x_max", c.x_max},
                                               {"y_min", c.y_min},
@@ -240,6 +271,14 @@ Grid make_grid(const FlowCase& c) {
   g.periodic_x = c.periodic_x;
   g.periodic_y = c.periodic_y;
   return g;
+}
+
+OGridSpec make_ogrid_spec(const FlowCase& c) {
+  OGridSpec s = c.ogrid;
+  s.a = 0.5 * c.chord;
+  s.b = 0.5 * c.thickness;
+  s.centre = {0.5 * c.chord - c.pivot * c.chord, 0.0};
+  return s;
 }
 
 std::unique_ptr<Shape> make_shape(const FlowCase& c, const std::string& case_dir) {

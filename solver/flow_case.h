@@ -6,6 +6,7 @@
 #include "flow.h"
 #include "grid.h"
 #include "motion_path.h"
+#include "ogrid.h"
 
 #include <memory>
 #include <string>
@@ -31,6 +32,12 @@ struct FlowCase {
   std::string pressure_solver = "multigrid";
   double pressure_tolerance = 1e-4;
   int ib_corrections = 0; // extra forcing + projection passes per step (iterated forcing)
+  // cartesian: the immersed boundary on the stretched grid ([domain], [grid]); ogrid: the
+  // body-fitted grid moving with an elliptic body ([ogrid]; foil_flow.h).
+  std::string solver = "cartesian";
+  // [ogrid]
+  OGridSpec ogrid;
+  double ogrid_sample_dx = 0.01; // spacing of the field snapshots sampled from the O-grid
   // [domain]
   double x_min = -10, x_max = 20, y_min = -10, y_max = 10;
   bool periodic_x = false, periodic_y = false;
@@ -72,6 +79,9 @@ FlowCase read_flow_case(TableReader& root);
 void write_flow_case(const FlowCase& c, toml::table& root);
 
 Grid make_grid(const FlowCase& c);
+// The O-grid round the case's ellipse (chord, thickness, pivot of [body]) with [ogrid]'s
+// resolution.
+OGridSpec make_ogrid_spec(const FlowCase& c);
 std::unique_ptr<Shape> make_shape(const FlowCase& c, const std::string& case_dir);
 // The body's pose at time t for the prescribed motion.
 Pose prescribed_pose(const FlowCase& c, double t);

@@ -3,6 +3,7 @@
 #include "atomic_file.h"
 #include "control_volume.h"
 #include "error.h"
+#include "foil_flow.h"
 #include "forces.h"
 #include "threads.h"
 
@@ -52,16 +53,28 @@ int run_prescribed(const CaseConfig& c, const std::filesystem::path& out,
     s << "# resolved by wap: every default written out\n" << to_toml(c) << "\n";
     write_file_atomic(out / "case.toml", s.str());
   }
-  const Grid grid = make_grid(fc);
-  check_memory(grid);
+  const bool body_fitted = fc.solver == "ogrid";
+  const Grid grid = body_fitted ? Grid{} : make_grid(fc);
+  if (!body_fitted)
+    check_memory(grid);
   const auto shape = make_shape(fc, c.directory);
+  if (body_fitted && (fc.control_volume || fc.perturbation > 0))
+    throw InputError(c.name + ": [control_volume] and flow.perturbation need flow.solver = "
+                              "'cartesian'");
   FlowParams params;
   params.nu = fc.viscosity();
   const Vec2 U{fc.u_inf, fc.v_inf};
   params.freestream = [U](double) { return U; };
   params.convection = fc.convection == "quick" ? Convection::quick : Convection::central;
   const double u_scale = fc.u_max > 0 ? fc.u_max : 1.5 * std::max(std::hypot(U.x, U.y), 1.0);
-  params.dt = fc.dt > 0 ? fc.dt : stable_dt(grid, params.nu, u_scale, fc.cfl);
+  const OGridSpec ospec = make_ogrid_spec(fc);
+  OGridFlowParams op;
+  op.nu = params.nu;
+  op.freestream = params.freestream;
+  op.max_cfl = fc.max_cfl;
+  if (body_fitted)
+    op.dt = fc.dt > 0 ? fc.dt : ogrid_stable_dt(OGrid(ospec), op.nu, u_scale, fc.cfl, true);
+  params.dt = body_fitted ? op.dt : fc.dt > 0 ? fc.dt : stable_dt(grid, params.nu, u_scale, fc.cfl);
   params.max_cfl = fc.max_cfl;
   params.poisson = poisson_options(fc);
   params.y_sides = y_sides(fc);
@@ -71,30 +84,39 @@ int run_prescribed(const CaseConfig& c, const std::filesystem::path& out,
                            : (std::hypot(U.x, U.y) > 0 ? std::hypot(U.x, U.y) : 1.0);
   const double q = 0.5 * U_ref * U_ref * fc.reference_length;
   std::ofstream log(out / "log.txt");
-  log << "case " << c.name << ": grid " << grid.nx() << " x " << grid.ny() << " = " << grid.cells()
-      << " cells, dx_min " << std::min(grid.x.min_width(), grid.y.min_width()) << ", dt "
-      << params.dt << ", nu " << params.nu << ", convection " << fc.convection << ", "
-      << thread_count() << " thread(s)\n";
+  std::optional<OGrid> og;
+  if (body_fitted)
+    og.emplace(ospec);
+  log << "case " << c.name << ": ";
+  if (body_fitted)
+    log << "body-fitted O-grid " << og->n() << " x " << og->m() + 1 << " = " << og->nodes()
+        << " nodes, wall spacing " << ospec.wall_spacing << " (xi), far field " << ospec.far_field;
+  else
+    log << "grid " << grid.nx() << " x " << grid.ny() << " = " << grid.cells() << " cells, dx_min "
+        << std::min(grid.x.min_width(), grid.y.min_width()) << ", convection " << fc.convection;
+  log << ", dt " << params.dt << ", nu " << params.nu << ", " << thread_count() << " thread(s)\n";
   const auto t_start = std::chrono::steady_clock::now();
-  FlowSolver solver(grid, params, shape.get());
-  std::optional<SurfaceForces> surface_forces_of;
-  if (shape)
-    surface_forces_of.emplace(*shape, solver.grid(), params.nu);
+  const std::unique_ptr<FoilFlow> flow =
+      body_fitted ? make_ogrid_flow(ospec, op, prescribed_pose(fc, 0.0), fc.ogrid_sample_dx)
+                  : make_cartesian_flow(grid, params, shape.get(), false);
+  FoilFlow& solver = *flow;
+  FlowSolver* cartesian = solver.cartesian();
   std::optional<ControlVolume> cv;
   if (fc.control_volume) {
     // read_flow_case checked it against this grid
-    cv.emplace(solver.grid(), ControlBox{fc.cv_x_min, fc.cv_x_max, fc.cv_y_min, fc.cv_y_max});
+    cv.emplace(cartesian->grid(), ControlBox{fc.cv_x_min, fc.cv_x_max, fc.cv_y_min, fc.cv_y_max});
     const ControlBox b = cv->snapped();
     log << "control volume snapped to x [" << b.x_min << ", " << b.x_max << "], y [" << b.y_min
         << ", " << b.y_max << "]\n";
   }
   if (fc.perturbation > 0)
-    solver.set_velocity([&](double x, double y) {
+    cartesian->set_velocity([&](double x, double y) {
       const double r2 = (x - 2.0) * (x - 2.0) + y * y;
       return Vec2{U.x, U.y + fc.perturbation * std::exp(-r2)};
     });
-  log << "pressure solver (" << fc.pressure_solver << ") set up in "
-      << solver.poisson_factor_seconds() << " s\n";
+  if (cartesian)
+    log << "pressure solver (" << fc.pressure_solver << ") set up in "
+        << cartesian->poisson_factor_seconds() << " s\n";
   std::ofstream ts(out / "timeseries.csv");
   ts.precision(12);
   ts << "t,x,y,angle,vx,vy,omega,CD,CL,CM,cfl" << (cv ? ",CD_cv,CL_cv" : "") << "\n";
@@ -103,7 +125,7 @@ int run_prescribed(const CaseConfig& c, const std::filesystem::path& out,
   // The box's momentum at the last three steps, for a second-order dM/dt.
   Vec2 m_box[3];
   if (cv)
-    m_box[0] = m_box[1] = m_box[2] = cv->momentum(solver);
+    m_box[0] = m_box[1] = m_box[2] = cv->momentum(*cartesian);
   double max_cfl = 0.0;
   std::string status = "finished", message;
   RunProgress pr;
@@ -117,13 +139,11 @@ int run_prescribed(const CaseConfig& c, const std::filesystem::path& out,
       if (cv) {
         m_box[2] = m_box[1];
         m_box[1] = m_box[0];
-        m_box[0] = cv->momentum(solver);
+        m_box[0] = cv->momentum(*cartesian);
       }
       if (solver.steps() % fc.every != 0 && n + 1 != total)
         continue;
-      Forces f;
-      if (surface_forces_of)
-        f = (*surface_forces_of)(solver, pose, pose.position);
+      const Forces f = solver.forces(pose);
       const double CD = f.force.x / q, CL = f.force.y / q,
                    CM = f.moment / (q * fc.reference_length);
       if (!std::isfinite(CD) || !std::isfinite(CL))
@@ -142,7 +162,7 @@ int run_prescribed(const CaseConfig& c, const std::filesystem::path& out,
         Vec2 body_inertia;
         if (shape)
           body_inertia = shape->area() * pose.acceleration_at(pose.to_lab(shape->centroid()));
-        const Vec2 f_cv = -1.0 * (dmdt - body_inertia + cv->face_term(solver));
+        const Vec2 f_cv = -1.0 * (dmdt - body_inertia + cv->face_term(*cartesian));
         CD_cv = f_cv.x / q;
         CL_cv = f_cv.y / q;
         ts << "," << CD_cv << "," << CL_cv;
@@ -178,10 +198,17 @@ int run_prescribed(const CaseConfig& c, const std::filesystem::path& out,
   if (!message.empty())
     m["message"] = message;
   m["case"] = c.name;
-  m["cells"] = grid.cells();
-  m["nx"] = grid.nx();
-  m["ny"] = grid.ny();
-  m["dx_min"] = std::min(grid.x.min_width(), grid.y.min_width());
+  m["solver"] = fc.solver;
+  m["cells"] = solver.cells();
+  if (body_fitted) {
+    m["nx"] = og->n(); // round the body
+    m["ny"] = og->m() + 1; // across
+    m["dx_min"] = fc.thickness * 0.5 * ospec.wall_spacing; // first cell at the nose
+  } else {
+    m["nx"] = grid.nx();
+    m["ny"] = grid.ny();
+    m["dx_min"] = std::min(grid.x.min_width(), grid.y.min_width());
+  }
   m["dt"] = params.dt;
   m["steps"] = solver.steps();
   m["t_end"] = solver.time();
@@ -191,13 +218,13 @@ int run_prescribed(const CaseConfig& c, const std::filesystem::path& out,
   m["threads"] = thread_count();
   m["wall_s"] = wall;
   m["ns_per_cell_step"] =
-      solver.steps() > 0 ? 1e9 * wall / (double(solver.steps()) * grid.cells()) : 0;
+      solver.steps() > 0 ? 1e9 * wall / (double(solver.steps()) * solver.cells()) : 0;
   m["average_from"] = fc.average_from;
   m["pressure"] = {{"solver", fc.pressure_solver},
                    {"tolerance", fc.pressure_tolerance},
                    {"iterations_per_step",
                     solver.steps() > 0
-                        ? double(solver.poisson().total_iterations()) / double(solver.steps())
+                        ? double(solver.pressure_iterations()) / double(solver.steps())
                         : 0.0}};
   if (!cd.empty()) {
     double mcd = 0, mcl = 0, lo = cl[0], hi = cl[0];

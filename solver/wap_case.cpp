@@ -32,6 +32,11 @@ WapConfig read_wap_config(TableReader& root) {
     TableReader s = root.section("simulation");
     c.preset = s.text("preset", c.preset, {"coarse", "medium", "paper"});
     c.frame = s.text("frame", c.frame, {"inertial", "heave"});
+    c.solver = s.text("solver", c.solver, {"cartesian", "ogrid"});
+    c.around = static_cast<int>(s.integer("around", c.around, 0, 8192));
+    if (c.around % 2 != 0)
+      throw InputError(s.where("around") + " must be even (a real FFT round the foil)");
+    c.wall_spacing = s.number("wall_spacing", c.wall_spacing, {0.0, 0.2});
     c.heave_box = s.number("heave_box", c.heave_box, {0.5, 6.0});
     c.re = s.number("re", c.re, {1.0, 1e7});
     c.dx = s.number("dx", c.dx, {0.0, 0.5});
@@ -72,6 +77,9 @@ void write_wap_config(const WapConfig& c, toml::table& root) {
                                                 {"max_iterations", c.max_iterations}});
   root.insert_or_assign("simulation", toml::table{{"preset", c.preset},
                                                   {"frame", c.frame},
+                                                  {"solver", c.solver},
+                                                  {"around", c.around},
+                                                  {"wall_spacing", c.wall_spacing},
                                                   {"heave_box", c.heave_box},
                                                   {"re", c.re},
                                                   {"dx", c.dx},
@@ -104,6 +112,17 @@ PresetGrid preset_grid(const std::string& preset) {
                    "' (allowed: coarse, medium, paper)");
 }
 
+PresetOGrid preset_ogrid(const std::string& preset) {
+  if (preset == "coarse")
+    return {192, 3e-3};
+  if (preset == "medium")
+    return {256, 2e-3};
+  if (preset == "paper")
+    return {384, 1.5e-3};
+  throw InputError("simulation.preset: unknown preset '" + preset +
+                   "' (allowed: coarse, medium, paper)");
+}
+
 WapSetup make_wap_setup(const WaveConfig& waves, const WapConfig& w) {
   WaveConfig wc = waves;
   wc.ramp_time = w.ramp_time;
@@ -131,6 +150,22 @@ WapSetup make_wap_setup(const WaveConfig& waves, const WapConfig& w) {
   f.pressure_solver = w.pressure_solver;
   f.pressure_tolerance = w.pressure_tolerance;
   f.ib_corrections = w.ib_corrections;
+  f.solver = w.solver;
+  if (w.solver == "ogrid") {
+    const PresetOGrid po = preset_ogrid(w.preset);
+    f.ogrid.around = w.around > 0 ? w.around : po.around;
+    f.ogrid.wall_spacing = w.wall_spacing > 0 ? w.wall_spacing : po.wall_spacing;
+    f.ogrid.far_field = 20.0;
+    f.shape = "ellipse";
+    f.chord = 1.0;
+    f.thickness = w.thickness;
+    f.pivot = w.pivot;
+    f.t_end = s.t_end;
+    f.u_max = 1.0 + s.hdot_max + 1.0;
+    f.cfl = w.cfl;
+    f.max_cfl = 1.0;
+    return s; // the Cartesian domain and box below do not apply
+  }
   // The paper's domain: 10 C x 13 C, leading edge 4.5 C from the inlet; pivot at x = 0.
   f.x_min = -w.pivot - 4.5;
   f.x_max = f.x_min + 10.0;
@@ -158,6 +193,7 @@ WapSetup make_wap_setup(const WaveConfig& waves, const WapConfig& w) {
   f.u_max = 1.0 + s.hdot_max + 1.0;
   f.cfl = w.cfl;
   f.max_cfl = 1.0;
+
   const double cells = ((f.box_x_max - f.box_x_min) / f.dx) * ((f.box_y_max - f.box_y_min) / f.dx);
   if (cells > 5e7)
     throw InputError("simulation.dx: the refined box needs " +

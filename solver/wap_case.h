@@ -31,6 +31,12 @@ struct WapConfig {
   // heave: the grid follows the heave (free stream (1, -hdot(t)), the box only round the
   // foil), a fraction of the cells.
   std::string frame = "inertial";
+  // cartesian: the immersed boundary (frame, heave_box, dx, convection, pressure_* apply);
+  // ogrid: the body-fitted grid moving with the foil (the preset sets around and
+  // wall_spacing; frame does not apply: the O-grid always moves with the foil).
+  std::string solver = "cartesian";
+  int around = 0;           // > 0 overrides the O-grid preset's cells round the foil
+  double wall_spacing = 0;  // > 0 overrides the O-grid preset's first spacing (in xi)
   double heave_box = 0.8; // heave frame: half-height of the refined box round the pivot, C
   double re = 1e4;
   double dx = 0.0;                           // > 0 overrides the preset's spacing
@@ -59,6 +65,12 @@ struct PresetGrid {
 };
 // coarse: dx 0.025, QUICK; medium: 0.0125, QUICK; paper: 0.0045 (the paper's), central.
 PresetGrid preset_grid(const std::string& preset);
+// The O-grid's presets (cells round the foil, first spacing in xi); docs/validation.md.
+struct PresetOGrid {
+  int around;
+  double wall_spacing;
+};
+PresetOGrid preset_ogrid(const std::string& preset);
 
 struct WapSetup {
   WaveForcing forcing;

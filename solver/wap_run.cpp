@@ -2,6 +2,7 @@
 
 #include "atomic_file.h"
 #include "error.h"
+#include "foil_flow.h"
 #include "forces.h"
 #include "lev_model.h"
 #include "metrics.h"
@@ -36,7 +37,7 @@ void put(std::string& b, const void* p, std::size_t n) {
   b.append(static_cast<const char*>(p), n);
 }
 
-void write_checkpoint(const fs::path& dir, const RunState& r, const FlowSolver& flow,
+void write_checkpoint(const fs::path& dir, const RunState& r, const FoilFlow& flow,
                       std::vector<double>& scratch) {
   flow.save(scratch);
   std::string b;
@@ -61,7 +62,7 @@ void write_checkpoint(const fs::path& dir, const RunState& r, const FlowSolver& 
   write_file_atomic(dir / "state.bin", b);
 }
 
-RunState read_checkpoint(const fs::path& file, FlowSolver& flow) {
+RunState read_checkpoint(const fs::path& file, FoilFlow& flow) {
   std::ifstream in(file, std::ios::binary);
   if (!in)
     throw InputError("cannot resume: " + file.string() + " does not exist");
@@ -128,12 +129,15 @@ int run_wap(const CaseConfig& c, const fs::path& out, const RunControl& control)
     throw InputError("the case '" + c.name + "' has no [pitch]/[simulation] tables");
   const WapConfig& w = *c.wap;
   const WapSetup s = make_wap_setup(c.waves, w);
-  const Grid grid = make_grid(s.flow);
-  check_memory(grid);
+  const bool body_fitted = s.flow.solver == "ogrid";
+  const Grid grid = body_fitted ? Grid{} : make_grid(s.flow);
+  if (!body_fitted)
+    check_memory(grid);
   const auto shape = make_shape(s.flow, c.directory);
   FlowParams fp;
   fp.nu = s.flow.nu;
-  const bool heave_frame = w.frame == "heave";
+  // The O-grid always moves with the foil: no frame to choose.
+  const bool heave_frame = w.frame == "heave" && !body_fitted;
   // In the heave-following frame the far field moves at -hdot(t) past a foil that only
   // pitches.
   const HeaveSignal& heave = s.forcing.heave;
@@ -142,11 +146,19 @@ int run_wap(const CaseConfig& c, const fs::path& out, const RunControl& control)
   else
     fp.freestream = [](double) { return Vec2{1.0, 0.0}; };
   fp.convection = s.flow.convection == "quick" ? Convection::quick : Convection::central;
-  fp.dt = stable_dt(grid, fp.nu, s.flow.u_max, w.cfl);
-  fp.max_cfl = s.flow.max_cfl;
-  fp.poisson = poisson_options(s.flow);
-  fp.ib_corrections = s.flow.ib_corrections;
-  const double dt = fp.dt;
+  const OGridSpec ospec = make_ogrid_spec(s.flow);
+  OGridFlowParams op;
+  if (body_fitted) {
+    op.nu = fp.nu;
+    op.dt = ogrid_stable_dt(OGrid(ospec), op.nu, s.flow.u_max, w.cfl, op.implicit_across);
+    op.max_cfl = s.flow.max_cfl;
+  } else {
+    fp.dt = stable_dt(grid, fp.nu, s.flow.u_max, w.cfl);
+    fp.max_cfl = s.flow.max_cfl;
+    fp.poisson = poisson_options(s.flow);
+    fp.ib_corrections = s.flow.ib_corrections;
+  }
+  const double dt = body_fitted ? op.dt : fp.dt;
   const long long total = static_cast<long long>(std::ceil(s.t_end / dt - 1e-9));
 
   std::ostringstream resolved;
@@ -170,16 +182,28 @@ int run_wap(const CaseConfig& c, const fs::path& out, const RunControl& control)
     remove_stale_temporaries(d);
   std::ofstream log(out / "log.txt", control.resume ? std::ios::app : std::ios::trunc);
   const auto wall0 = std::chrono::steady_clock::now();
-  FlowSolver flow(grid, fp, shape.get());
-  const SurfaceForces surface_forces_of(*shape, flow.grid(), fp.nu);
+  const bool iterative = w.scheme != "explicit";
+  std::unique_ptr<FoilFlow> flow_ptr;
+  if (body_fitted) {
+    const HeaveState h0 = s.forcing.heave.at(0.0);
+    Pose p0;
+    p0.position = {0.0, h0.h};
+    p0.velocity = {0.0, h0.hdot};
+    p0.acceleration = {0.0, h0.hddot};
+    p0.angle = w.initial_angle;
+    flow_ptr = make_ogrid_flow(ospec, op, p0, s.flow.ogrid_sample_dx);
+  } else {
+    flow_ptr = make_cartesian_flow(grid, fp, shape.get(), iterative);
+  }
+  FoilFlow& flow = *flow_ptr;
   // The force and the moment about the pivot; in the heave frame corrected for the
   // frame's acceleration (the solver has no fictitious force, see in_accelerating_frame).
   auto force_on_foil = [&](const Pose& pose, const HeaveState& h) {
-    const Forces f = surface_forces_of(flow, pose, pose.position);
+    const Forces f = flow.forces(pose);
     return heave_frame ? in_accelerating_frame(f, *shape, pose, {0.0, h.hddot}) : f;
   };
   RunState r;
-  std::vector<double> snapshot, scratch;
+  std::vector<double> scratch;
   if (control.resume) {
     r = read_checkpoint(ck_dir / "state.bin", flow);
     fs::resize_file(ts_path, static_cast<std::uintmax_t>(r.ts_bytes));
@@ -191,9 +215,16 @@ int run_wap(const CaseConfig& c, const fs::path& out, const RunControl& control)
     r.ts_bytes = static_cast<long long>(fs::file_size(ts_path));
   }
   const long long fluid_steps_at_start = r.iterations; // for this session's pressure count
-  log << "case " << c.name << ": preset " << w.preset << ", grid " << grid.nx() << " x "
-      << grid.ny() << " = " << grid.cells() << " cells, dx " << s.flow.dx << ", dt " << dt << ", "
-      << total << " steps, convection " << s.flow.convection << ", coupling " << w.scheme
+  log << "case " << c.name << ": preset " << w.preset << ", ";
+  if (body_fitted) {
+    const OGrid og(ospec);
+    log << "body-fitted O-grid " << og.n() << " x " << og.m() + 1 << " = " << og.nodes()
+        << " nodes, wall spacing " << ospec.wall_spacing << " (xi), far field " << ospec.far_field;
+  } else {
+    log << "grid " << grid.nx() << " x " << grid.ny() << " = " << grid.cells() << " cells, dx "
+        << s.flow.dx << ", convection " << s.flow.convection;
+  }
+  log << ", dt " << dt << ", " << total << " steps, coupling " << w.scheme
       << ", St_w " << s.forcing.St_w << ", f_eff " << s.forcing.f_eff << ", K " << s.K << ", "
       << thread_count() << " thread(s)\n";
   std::ofstream ts(ts_path, std::ios::app);
@@ -216,7 +247,7 @@ int run_wap(const CaseConfig& c, const fs::path& out, const RunControl& control)
     body_list.resize(std::min<std::size_t>(body_list.size(), r.field_index));
   }
   auto output_fields = [&](const Pose& pose, const HeaveState& h, const PitchState& q, double CT) {
-    FieldSnapshot snap = take_snapshot(flow, shape.get(), pose, crop);
+    FieldSnapshot snap = flow.snapshot(shape.get(), pose, crop);
     snap.h = h.h;
     snap.theta = q.theta;
     snap.CT = CT;
@@ -267,21 +298,21 @@ int run_wap(const CaseConfig& c, const fs::path& out, const RunControl& control)
       StepStats st;
       Forces f;
       int iters = 1;
-      if (w.scheme == "explicit") {
+      if (!iterative) {
         st = flow.step(pose);
         f = force_on_foil(pose, h);
       } else {
         // Sub-iterations on the moment with Aitken's dynamic relaxation (Kuettler & Wall).
-        flow.save(snapshot);
         double cm_guess = r.CM, relax = 0.5, res_prev = 0.0;
         bool converged = false;
         for (iters = 1; iters <= w.max_iterations; ++iters) {
           if (iters > 1) {
-            flow.load(snapshot);
             next = pitch_step(pp, r.pitch, dt, cm_guess);
             pose = pose_for(next);
+            flow.redo(pose);
+          } else {
+            st = flow.step(pose);
           }
-          st = flow.step(pose);
           f = force_on_foil(pose, h);
           // Converged when the moment the structure was advanced with is the moment the
           // flow returns at the end of the step (relative to 1 + |C_M|).
@@ -393,10 +424,18 @@ int run_wap(const CaseConfig& c, const fs::path& out, const RunControl& control)
   m["lev_CT_opt_ueff2"] = lev.CT_opt_ueff2;
   m["preset"] = w.preset;
   m["convection"] = s.flow.convection;
-  m["cells"] = grid.cells();
-  m["nx"] = grid.nx();
-  m["ny"] = grid.ny();
-  m["dx"] = s.flow.dx;
+  m["solver"] = s.flow.solver;
+  m["cells"] = flow.cells();
+  if (body_fitted) {
+    const OGrid og(ospec);
+    m["nx"] = og.n(); // round the foil
+    m["ny"] = og.m() + 1; // across
+    m["dx"] = ospec.wall_spacing;
+  } else {
+    m["nx"] = grid.nx();
+    m["ny"] = grid.ny();
+    m["dx"] = s.flow.dx;
+  }
   m["dt"] = dt;
   m["steps"] = r.step;
   m["max_cfl"] = r.max_cfl;
@@ -413,10 +452,14 @@ int run_wap(const CaseConfig& c, const fs::path& out, const RunControl& control)
       // this session's (a resumed run counts anew), like the wall time
       {"pressure_iterations_per_fluid_step",
        r.iterations > fluid_steps_at_start
-           ? double(flow.poisson().total_iterations()) / double(r.iterations - fluid_steps_at_start)
+           ? double(flow.pressure_iterations()) / double(r.iterations - fluid_steps_at_start)
            : 0.0},
       {"threads", thread_count()},
-      {"ns_per_cell_step", r.step > 0 ? 1e9 * wall / (double(r.iterations) * grid.cells()) : 0.0}};
+      // per fluid step: a Cartesian sub-iteration repeats the step, an O-grid one only
+      // re-solves the streamfunction
+      {"ns_per_cell_step",
+       r.step > 0 ? 1e9 * wall / (double(body_fitted ? r.step : r.iterations) * flow.cells())
+                  : 0.0}};
   write_file_atomic(out / "metrics.json", m.dump(2) + "\n");
   log << status << " at step " << r.step << " (" << wall << " s this session)\n";
   return status == "finished" ? 0 : 3;

@@ -1,0 +1,155 @@
+#include "history_compare.h"
+
+#include "error.h"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+namespace wap {
+
+namespace {
+std::vector<std::string> split(const std::string& line) {
+  std::vector<std::string> out;
+  std::string cell;
+  std::istringstream s(line);
+  while (std::getline(s, cell, ','))
+    out.push_back(cell);
+  return out;
+}
+
+// Linear interpolation of (x, y) at q (x increasing); clamps at the ends.
+double interp(const std::vector<double>& x, const std::vector<double>& y, double q) {
+  if (q <= x.front())
+    return y.front();
+  if (q >= x.back())
+    return y.back();
+  const auto it = std::upper_bound(x.begin(), x.end(), q);
+  const std::size_t k = static_cast<std::size_t>(it - x.begin());
+  const double f = (q - x[k - 1]) / (x[k] - x[k - 1]);
+  return y[k - 1] + f * (y[k] - y[k - 1]);
+}
+} // namespace
+
+History read_history(const std::string& path) {
+  std::ifstream in(path);
+  if (!in)
+    throw InputError("cannot open " + path);
+  std::string line;
+  int lineno = 0;
+  std::vector<std::string> header;
+  while (std::getline(in, line)) {
+    ++lineno;
+    if (line.empty() || line[0] == '#')
+      continue;
+    header = split(line);
+    break;
+  }
+  if (header.empty() || header[0] != "t")
+    throw InputError(path + ":" + std::to_string(lineno) +
+                     ": expected a header row starting with 't' (columns t, CT or CD, CL, CM)");
+  // Column index -> (name, sign).
+  std::vector<std::pair<std::string, double>> use(header.size(), {"", 0.0});
+  for (std::size_t k = 1; k < header.size(); ++k) {
+    const std::string& h = header[k];
+    if (h == "CT" || h == "CL" || h == "CM")
+      use[k] = {h, 1.0};
+    else if (h == "CD")
+      use[k] = {"CT", -1.0};
+    else if (h == "CM_pivot" || h == "Cm_pivot")
+      use[k] = {"CM", 1.0};
+  }
+  History hist;
+  for (const auto& [name, sign] : use)
+    if (!name.empty())
+      hist.columns[name];
+  if (hist.columns.empty())
+    throw InputError(path + ":" + std::to_string(lineno) + ": no CT, CD, CL or CM column");
+  while (std::getline(in, line)) {
+    ++lineno;
+    if (line.empty() || line[0] == '#')
+      continue;
+    const std::vector<std::string> cells = split(line);
+    if (cells.size() != header.size())
+      throw InputError(path + ":" + std::to_string(lineno) + ": " +
+                       std::to_string(cells.size()) + " columns, the header has " +
+                       std::to_string(header.size()));
+    std::vector<double> v(cells.size());
+    for (std::size_t k = 0; k < cells.size(); ++k) {
+      char* end = nullptr;
+      v[k] = std::strtod(cells[k].c_str(), &end);
+      if (end == cells[k].c_str() || !std::isfinite(v[k]))
+        throw InputError(path + ":" + std::to_string(lineno) + ": column '" + header[k] +
+                         "' is not a finite number");
+    }
+    if (!hist.t.empty() && !(v[0] > hist.t.back()))
+      throw InputError(path + ":" + std::to_string(lineno) + ": times must increase");
+    hist.t.push_back(v[0]);
+    for (std::size_t k = 1; k < v.size(); ++k)
+      if (!use[k].first.empty())
+        hist.columns[use[k].first].push_back(use[k].second * v[k]);
+  }
+  if (hist.t.size() < 2)
+    throw InputError(path + ": fewer than two rows");
+  return hist;
+}
+
+HistoryComparison compare_histories(const History& run, const History& ref, double t0,
+                                    double t1) {
+  HistoryComparison out;
+  out.t0 = std::max({t0, run.t.front(), ref.t.front()});
+  out.t1 = std::min({t1, run.t.back(), ref.t.back()});
+  std::vector<std::size_t> idx;
+  for (std::size_t k = 0; k < run.t.size(); ++k)
+    if (run.t[k] >= out.t0 && run.t[k] <= out.t1)
+      idx.push_back(k);
+  if (idx.size() < 3)
+    throw InputError("fewer than 3 samples of the run in the window [" + std::to_string(out.t0) +
+                     ", " + std::to_string(out.t1) + "] that both histories cover");
+  out.samples = idx.size();
+  for (const char* name : {"CT", "CL", "CM"}) {
+    const auto a = run.columns.find(name), b = ref.columns.find(name);
+    if (a == run.columns.end() || b == ref.columns.end())
+      continue;
+    std::vector<double> x, y, t;
+    for (std::size_t k : idx) {
+      t.push_back(run.t[k]);
+      x.push_back(a->second[k]);
+      y.push_back(interp(ref.t, b->second, run.t[k]));
+    }
+    QuantityComparison q;
+    q.name = name;
+    const std::size_t n = t.size();
+    double sx = 0, sy = 0, span = t.back() - t.front();
+    for (std::size_t k = 1; k < n; ++k) {
+      const double w = 0.5 * (t[k] - t[k - 1]);
+      sx += w * (x[k] + x[k - 1]);
+      sy += w * (y[k] + y[k - 1]);
+    }
+    q.mean = sx / span;
+    q.mean_ref = sy / span;
+    double xx = 0, yy = 0, dd = 0, cx = 0, cy = 0, cxy = 0;
+    const double mx = q.mean, my = q.mean_ref;
+    for (std::size_t k = 0; k < n; ++k) {
+      xx += x[k] * x[k];
+      yy += y[k] * y[k];
+      dd += (x[k] - y[k]) * (x[k] - y[k]);
+      cx += (x[k] - mx) * (x[k] - mx);
+      cy += (y[k] - my) * (y[k] - my);
+      cxy += (x[k] - mx) * (y[k] - my);
+    }
+    q.rms = std::sqrt(xx / n);
+    q.rms_ref = std::sqrt(yy / n);
+    q.rel_rms_diff = yy > 0 ? std::sqrt(dd / yy) : 0.0;
+    q.correlation = cx > 0 && cy > 0 ? cxy / std::sqrt(cx * cy) : 0.0;
+    const auto [xlo, xhi] = std::minmax_element(x.begin(), x.end());
+    const auto [ylo, yhi] = std::minmax_element(y.begin(), y.end());
+    q.amplitude = 0.5 * (*xhi - *xlo);
+    q.amplitude_ref = 0.5 * (*yhi - *ylo);
+    out.quantities.push_back(q);
+  }
+  return out;
+}
+
+} // namespace wap

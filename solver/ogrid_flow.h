@@ -1,0 +1,103 @@
+#pragma once
+// The second flow solver: 2D incompressible Navier-Stokes on the body-fitted O-grid (ogrid.h)
+// that moves rigidly with the foil, in vorticity-streamfunction form. No immersed boundary:
+// the wall is a grid line, the nose (radius b^2/a = 0.0032 C for the 25:2 foil) is resolved by
+// the conformal map itself.
+//
+// Unknowns, in the body frame (origin at the pivot, axes turning with the foil):
+//   omega — the absolute vorticity, a scalar that every rigidly moving frame shares;
+//   psi   — the streamfunction of the velocity relative to the grid, w = u - u_rigid.
+// Equations: d(omega)/dt + w . grad(omega) = nu lap(omega) (no fictitious terms: in 2D the
+// absolute vorticity is carried by the relative velocity), lap(psi) = -(omega - 2 Omega).
+// Boundary conditions:
+//   far field (c cosh xi = far_field): psi of the relative free stream
+//     W_x Y - W_y X + Omega (X^2 + Y^2) / 2, W = R^T (U_inf - V_pivot); omega = 0 where the
+//     flow enters, d(omega)/dxi = 0 where it leaves;
+//   wall: psi = psi_b(t), d(psi)/dxi = 0 (no slip). The wall vorticity follows from psi
+//     (Thom's formula). psi_b is set by the pressure
+//     being single-valued round the body: the tangential momentum balance at the wall,
+//     dp/ds = -a_wall . s + nu d(omega)/dn, integrated round the wall must vanish.
+// Time: Adams-Bashforth 2 for advection (third-order upwind in both index directions) and
+// the diffusion along the wall; the diffusion across (the stiff direction, cells of 1e-4 C at
+// the nose) Crank-Nicolson with the wall vorticity of the previous step.
+// Forces: surface integral of the wall pressure (from the balance above) and the shear
+// nu (omega - 2 Omega) s, on the grid's own wall nodes.
+#include "flow.h"
+#include "forces.h"
+#include "ogrid.h"
+#include "ogrid_poisson.h"
+
+#include <functional>
+#include <vector>
+
+namespace wap {
+
+struct OGridFlowParams {
+  double nu = 1e-4;
+  double dt = 1e-4;
+  double max_cfl = 1.0;                   // a step above this is divergence
+  bool implicit_across = true;            // Crank-Nicolson across (else all explicit)
+  std::function<Vec2(double)> freestream = [](double) { return Vec2{1.0, 0.0}; };
+};
+
+// The largest stable step for speeds up to u_max: convective CFL `cfl` on the smallest
+// cell along the wall, and 0.8 of AB2's limit for the explicit diffusion.
+double ogrid_stable_dt(const OGrid& g, double nu, double u_max, double cfl, bool implicit_across);
+
+class OGridFlow {
+public:
+  // The flow at rest relative to the free stream round the body at `initial` (impulsive
+  // start: potential flow, vorticity only on the wall).
+  OGridFlow(const OGridSpec& spec, OGridFlowParams params, const Pose& initial);
+
+  // Advances by dt; `pose` is the body's pose at t + dt. The same as advance() then
+  // set_pose(pose).
+  StepStats step(const Pose& pose);
+  // The vorticity transport to t + dt, which needs only the state at t: the interior
+  // vorticity at t + dt does not depend on where the body is then.
+  StepStats advance();
+  // The streamfunction and the wall vorticity for the body at `pose` at the current time
+  // (after advance()). May be called again with another pose: a coupling sub-iteration costs
+  // one Poisson solve, not a step.
+  void set_pose(const Pose& pose);
+
+  // Force on the body (lab frame, density 1) and moment about the pivot, at the current time
+  // and pose.
+  Forces forces() const;
+
+  const OGrid& grid() const { return grid_; }
+  const OGridFlowParams& params() const { return params_; }
+  double time() const { return t_; }
+  long long steps() const { return n_; }
+  const Pose& pose() const { return pose_; }
+  const std::vector<double>& vorticity() const { return omega_; }
+  const std::vector<double>& streamfunction() const { return psi_; }
+  double wall_streamfunction() const { return psi_b_; }
+
+  // Relative velocity (body frame) and vorticity at a body-frame point, interpolated; false
+  // when the point is inside the body or beyond the far field.
+  bool sample(Vec2 body_point, Vec2& w, double& omega) const;
+
+  void save(std::vector<double>& out) const;
+  void load(const std::vector<double>& in);
+
+private:
+  double rhs(std::vector<double>& r) const; // returns the CFL number of the current state
+  void solve_streamfunction(const Pose& pose, double t);
+  double wall_curvature(double p0, double p1) const;
+  double wall_acceleration_t(int i, const Pose& pose) const; // a_wall . e_eta at wall node i
+
+  OGrid grid_;
+  OGridFlowParams params_;
+  OGridPoisson poisson_;
+  std::vector<double> omega_, psi_, r_, r_old_, phi_, q_, work_;
+  std::vector<double> tri_c_, tri_d_; // Crank-Nicolson sweep
+  std::vector<char> outflow_;         // far-field nodes where the flow leaves
+  double s1_ = 0, s2_ = 0, d0_ = 0, d1_ = 0, d2_ = 0; // wall stencils in xi
+  double psi_b_ = 0.0, t_ = 0.0;
+  long long n_ = 0;
+  bool have_old_ = false;
+  Pose pose_;
+};
+
+} // namespace wap

@@ -1,0 +1,103 @@
+#include "ogrid_poisson.h"
+
+#include <cmath>
+#include <cstring>
+#include <fftw3.h>
+#include <mutex>
+#include <new>
+#include <numbers>
+
+namespace wap {
+
+namespace {
+// FFTW's planner is not thread-safe (its plans are); studies may build solvers on several
+// threads, so plan creation and destruction take this lock. It guards FFTW's own state only.
+std::mutex& planner_lock() {
+  static std::mutex m;
+  return m;
+}
+} // namespace
+
+OGridPoisson::OGridPoisson(const OGrid& grid)
+    : g_(grid), n_(grid.n()), m_(grid.m()), nk_(grid.n() / 2 + 1) {
+  const int lines = m_ + 1;
+  real_ = fftw_alloc_real(static_cast<std::size_t>(n_) * lines);
+  spec_ = reinterpret_cast<std::complex<double>*>(
+      fftw_alloc_complex(static_cast<std::size_t>(nk_) * lines));
+  if (!real_ || !spec_)
+    throw std::bad_alloc();
+  {
+    std::lock_guard<std::mutex> lock(planner_lock());
+    int len[] = {n_};
+    forward_ = fftw_plan_many_dft_r2c(1, len, lines, real_, nullptr, 1, n_,
+                                      reinterpret_cast<fftw_complex*>(spec_), nullptr, 1, nk_,
+                                      FFTW_ESTIMATE);
+    backward_ = fftw_plan_many_dft_c2r(1, len, lines, reinterpret_cast<fftw_complex*>(spec_),
+                                       nullptr, 1, nk_, real_, nullptr, 1, n_, FFTW_ESTIMATE);
+  }
+  // Mode k of the eta second difference: -(2 - 2 cos(2 pi k / N)) / d_eta^2.
+  cprime_.assign(static_cast<std::size_t>(nk_) * lines, 0.0);
+  inv_denom_.assign(static_cast<std::size_t>(nk_) * lines, 0.0);
+  const double de2 = grid.d_eta() * grid.d_eta();
+  for (int k = 0; k < nk_; ++k) {
+    const double lam = (2.0 - 2.0 * std::cos(2.0 * std::numbers::pi * k / n_)) / de2;
+    double cp = 0.0; // c' of the previous line (the wall line is known)
+    for (int j = 1; j < m_; ++j) {
+      const double a = grid.lower(j), b = grid.diag(j) - lam, c = grid.upper(j);
+      const double denom = b - a * cp;
+      const std::size_t q = k + static_cast<std::size_t>(nk_) * j;
+      inv_denom_[q] = 1.0 / denom;
+      cp = c / denom;
+      cprime_[q] = cp;
+    }
+  }
+}
+
+OGridPoisson::~OGridPoisson() {
+  std::lock_guard<std::mutex> lock(planner_lock());
+  fftw_destroy_plan(static_cast<fftw_plan>(forward_));
+  fftw_destroy_plan(static_cast<fftw_plan>(backward_));
+  fftw_free(real_);
+  fftw_free(spec_);
+}
+
+void OGridPoisson::solve(std::vector<double>& psi) {
+  const std::size_t total = static_cast<std::size_t>(n_) * (m_ + 1);
+  std::memcpy(real_, psi.data(), total * sizeof(double));
+  fftw_execute(static_cast<fftw_plan>(forward_));
+  // Forward sweep: d_j = (r_j - a_j d_{j-1}) / denom_j with d_0 = psi_0 (the wall's value
+  // moves to the right-hand side of line 1, the far field's to that of line M-1).
+  std::complex<double>* s = spec_;
+  for (int j = 1; j < m_; ++j) {
+    const double a = g_.lower(j);
+    std::complex<double>* row = s + static_cast<std::size_t>(nk_) * j;
+    const std::complex<double>* prev = s + static_cast<std::size_t>(nk_) * (j - 1);
+    const double* inv = inv_denom_.data() + static_cast<std::size_t>(nk_) * j;
+    if (j == m_ - 1) {
+      const double c = g_.upper(j);
+      const std::complex<double>* far = s + static_cast<std::size_t>(nk_) * m_;
+      for (int k = 0; k < nk_; ++k)
+        row[k] = (row[k] - a * prev[k] - c * far[k]) * inv[k];
+    } else {
+      for (int k = 0; k < nk_; ++k)
+        row[k] = (row[k] - a * prev[k]) * inv[k];
+    }
+  }
+  // Back substitution; rows 0 and M keep the boundary values.
+  for (int j = m_ - 2; j >= 1; --j) {
+    std::complex<double>* row = s + static_cast<std::size_t>(nk_) * j;
+    const std::complex<double>* next = s + static_cast<std::size_t>(nk_) * (j + 1);
+    const double* cp = cprime_.data() + static_cast<std::size_t>(nk_) * j;
+    for (int k = 0; k < nk_; ++k)
+      row[k] -= cp[k] * next[k];
+  }
+  fftw_execute(static_cast<fftw_plan>(backward_));
+  const double scale = 1.0 / n_;
+  for (int j = 1; j < m_; ++j) {
+    const std::size_t o = static_cast<std::size_t>(n_) * j;
+    for (int i = 0; i < n_; ++i)
+      psi[o + i] = real_[o + i] * scale;
+  }
+}
+
+} // namespace wap

@@ -1,0 +1,37 @@
+#pragma once
+// A direct solve of psi_xixi + psi_etaeta = r on the O-grid (the streamfunction equation times
+// h^2): a real FFT along eta on every line, one tridiagonal system across (in xi) per Fourier
+// mode, factorised once, and the inverse FFT. Dirichlet values on the wall line (j = 0) and
+// the far-field line (j = M). Exact to round-off for the discrete operator (second-order
+// differences in both directions); cost O(N M log N). FFTW plans are made with FFTW_ESTIMATE,
+// so a run is bit-reproducible.
+#include "ogrid.h"
+
+#include <complex>
+#include <memory>
+#include <vector>
+
+namespace wap {
+
+class OGridPoisson {
+public:
+  explicit OGridPoisson(const OGrid& grid);
+  ~OGridPoisson();
+  OGridPoisson(const OGridPoisson&) = delete;
+  OGridPoisson& operator=(const OGridPoisson&) = delete;
+
+  // psi: on entry rows 0 and M hold the boundary values, rows 1..M-1 the right-hand side r;
+  // on exit the solution (rows 0 and M unchanged).
+  void solve(std::vector<double>& psi);
+
+private:
+  const OGrid& g_;
+  int n_, m_, nk_;
+  std::vector<double> cprime_, inv_denom_; // Thomas factors per (mode, line), mode fastest
+  double* real_ = nullptr;                 // fftw buffers, (M+1) x N and (M+1) x (N/2+1)
+  std::complex<double>* spec_ = nullptr;
+  void* forward_ = nullptr;
+  void* backward_ = nullptr;
+};
+
+} // namespace wap
