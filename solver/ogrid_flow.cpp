@@ -1,5 +1,6 @@
 #include "ogrid_flow.h"
 
+#include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
 #include <complex>
@@ -24,24 +25,16 @@ inline double upwind3(double speed, double m2, double m1, double c, double p1, d
 }
 } // namespace
 
-double ogrid_stable_dt(const OGrid& g, double nu, double u_max, double cfl, bool implicit_across) {
-  double rate = 0.0; // largest convective rate (1 / time) and diffusion rate
-  double diff = 0.0;
+double ogrid_stable_dt(const OGrid& g, double nu, double u_max, double cfl) {
+  // Advection (both directions, AB2) and the diffusion along the wall are explicit; the
+  // diffusion across is implicit with the wall vorticity solved with it, so it sets no limit.
+  double rate = 0.0, diff = 0.0;
   const double de = g.d_eta();
   for (int j = 0; j <= g.m(); ++j)
     for (int i = 0; i < g.n(); ++i) {
       const int k = i + g.n() * j;
-      const double h = std::sqrt(g.h2(k));
-      rate = std::max(rate, u_max / (h * de));
-      double d = 4.0 * nu / (g.h2(k) * de * de);
-      if (j > 0 && j < g.m()) {
-        const double across = nu * (g.lower(j) + g.upper(j)) / g.h2(k);
-        // Explicit: AB2's limit. Crank-Nicolson with the previous step's wall vorticity is
-        // stable only while nu dt / dn^2 stays below about 1 at the wall (measured: 0.77
-        // ran, 1.36 and 1.5 diverged within ten steps), so it keeps a milder limit.
-        d += implicit_across ? (j == 1 ? 0.8 * across : 0.0) : 2.0 * across;
-      }
-      diff = std::max(diff, d);
+      rate = std::max(rate, u_max / (std::sqrt(g.h2(k)) * de));
+      diff = std::max(diff, 4.0 * nu / (g.h2(k) * de * de));
     }
   return std::min(cfl / rate, 0.8 / diff);
 }
@@ -52,87 +45,151 @@ OGridFlow::OGridFlow(const OGridSpec& spec, OGridFlowParams params, const Pose& 
     throw std::invalid_argument("O-grid flow: nu and dt must be positive");
   const int nodes = grid_.nodes(), n = grid_.n(), m = grid_.m();
   omega_.assign(nodes, 0.0);
+  omega_p_.assign(nodes, 0.0);
   psi_.assign(nodes, 0.0);
   r_.assign(nodes, 0.0);
   r_old_.assign(nodes, 0.0);
-  work_.assign(nodes, 0.0);
-  tri_c_.assign(nodes, 0.0);
-  tri_d_.assign(nodes, 0.0);
   outflow_.assign(n, 0);
   s1_ = grid_.xi(1) - grid_.xi(0);
   s2_ = grid_.xi(2) - grid_.xi(0);
   d0_ = -(s1_ + s2_) / (s1_ * s2_);
   d1_ = s2_ / (s1_ * (s2_ - s1_));
   d2_ = -s1_ / (s2_ * (s2_ - s1_));
-  // The harmonic function that is 1 on the wall and 0 at the far field, and the wall
-  // vorticity it carries per unit psi_b.
+  // The wall vorticity from psi: -(c1 (psi_1 - psi_0) - c2 (psi_2 - psi_0)) / h^2, the wall
+  // curvature of psi = psi_0 + alpha s^2 + beta s^3 (zero slope: no slip) through lines 1
+  // and 2, second order. Kept as c1 and c2 / c1 for the scaled rows of the wall system.
+  {
+    const double D = s1_ * s1_ * s2_ * s2_ * (s2_ - s1_);
+    wall_c1_ = 2.0 * s2_ * s2_ * s2_ / D;
+    wall_c2_ = (2.0 * s1_ * s1_ * s1_ / D) / wall_c1_;
+  }
+  const double dt = params_.dt, nu = params_.nu;
+  inv_h2_.resize(nodes);
+  for (int k = 0; k < nodes; ++k)
+    inv_h2_[k] = 1.0 / grid_.h2(k);
+  wall_.resize(n);
+  for (int i = 0; i < n; ++i)
+    wall_[i] = {grid_.position(i), grid_.e_xi(i), grid_.e_eta(i), std::sqrt(grid_.h2(i))};
+  // Crank-Nicolson across: (1 - beta D) w = rhs per line i, beta = dt nu / (2 h^2); its
+  // Thomas factors, and G, the response of each line to a unit wall vorticity.
+  tri_c_.assign(nodes, 0.0);
+  tri_inv_.assign(nodes, 0.0);
+  green_.assign(nodes, 0.0);
+  for (int j = 1; j < m; ++j)
+    for (int i = 0; i < n; ++i) {
+      const int k = i + n * j;
+      const double beta = 0.5 * dt * nu * inv_h2_[k];
+      const double a = -beta * grid_.lower(j), b = 1.0 - beta * grid_.diag(j);
+      const double c = -beta * grid_.upper(j);
+      const double cprev = j == 1 ? 0.0 : tri_c_[k - n];
+      tri_inv_[k] = 1.0 / (b - a * cprev);
+      tri_c_[k] = c * tri_inv_[k];
+      // forward sweep of the unit wall value (right-hand side -a on line 1 only)
+      green_[k] = ((j == 1 ? -a : 0.0) - a * (j == 1 ? 0.0 : green_[k - n])) * tri_inv_[k];
+    }
+  for (int j = m - 2; j >= 1; --j)
+    for (int i = 0; i < n; ++i) {
+      const int k = i + n * j;
+      green_[k] -= tri_c_[k] * green_[k + n];
+    }
+  for (int i = 0; i < n; ++i)
+    green_[i] = 1.0;
+  // The harmonic function that is 1 on the wall and 0 at the far field.
   phi_.assign(nodes, 0.0);
   for (int i = 0; i < n; ++i)
     phi_[i] = 1.0;
   poisson_.solve(phi_);
-  q_.assign(n, 0.0);
-  for (int i = 0; i < n; ++i)
-    q_[i] = -wall_curvature(1.0, phi_[i + n]) / grid_.h2(i);
-  (void)m;
+  // The wall system: unknowns the wall vorticities and psi_b. Row i (divided by c1) is the
+  // no-slip wall vorticity above,
+  //   w0_i h_i^2 / c1 + (psi_1 - psi_b) - c2/c1 (psi_2 - psi_b) = 2 Omega h_i^2 / c1,
+  // where psi_1, psi_2 depend on every w0_j through the streamfunction of w0_j G_j; row N is
+  // the single-valued pressure, sum_i (d0 w0 + d1 w1 + d2 w2)_i = sum_i h_i a_wall,i . e_eta / nu.
+  Eigen::MatrixXd A = Eigen::MatrixXd::Zero(n + 1, n + 1);
+  std::vector<double> col(nodes);
+  for (int jj = 0; jj < n; ++jj) {
+    std::fill(col.begin(), col.end(), 0.0);
+    for (int j = 1; j < m; ++j)
+      col[jj + n * j] = -grid_.h2(jj + n * j) * green_[jj + n * j];
+    poisson_.solve(col);
+    for (int i = 0; i < n; ++i)
+      A(i, jj) = col[i + n] - wall_c2_ * col[i + 2 * n];
+    A(n, jj) = d0_ + d1_ * green_[jj + n] + d2_ * green_[jj + 2 * n];
+  }
+  for (int i = 0; i < n; ++i) {
+    A(i, i) += grid_.h2(i) / wall_c1_;
+    A(i, n) = phi_[i + n] - 1.0 - wall_c2_ * (phi_[i + 2 * n] - 1.0);
+  }
+  wall_lu_ = Eigen::PartialPivLU<Eigen::MatrixXd>(A);
+  wall_rhs_.resize(n + 1);
   pose_ = initial;
-  solve_streamfunction(initial, 0.0);
+  start_impulsively(initial);
 }
 
 double OGridFlow::wall_curvature(double p0, double p1) const {
   // d2 psi / dxi2 at the wall by Thom's formula (psi = p0 + alpha s^2: zero slope, no slip).
   // Locally first order but globally second order for the vorticity (Hou & Wetton 1992);
-  // the second-order cubic through two lines (Wilkes, Briley) was tried and is unstable with
-  // this explicit step at the wall spacings needed here (an antisymmetric mode grew 6 % per
-  // step on a fixed symmetric foil).
+  // the second-order cubic through two lines (Wilkes, Briley) was tried and was unstable in
+  // an explicit step (an antisymmetric mode grew 6 % per step on a fixed symmetric foil).
   return 2.0 * (p1 - p0) / (s1_ * s1_);
 }
 
-double OGridFlow::wall_acceleration_t(int i, const Pose& pose) const {
-  const Vec2 X = grid_.position(i);
-  const Vec2 ap = unrotate(pose.angle, pose.acceleration);
+double OGridFlow::wall_acceleration_t(int i, const Pose& pose, Vec2 ap) const {
+  const Vec2 X = wall_[i].position;
   const double w2 = pose.omega * pose.omega;
   const Vec2 a{ap.x - pose.alpha * X.y - w2 * X.x, ap.y + pose.alpha * X.x - w2 * X.y};
-  return dot(a, grid_.e_eta(i));
+  return dot(a, wall_[i].tangent);
 }
 
-void OGridFlow::solve_streamfunction(const Pose& pose, double t) {
+void OGridFlow::far_field_streamfunction(const Pose& pose, double t, std::vector<double>& psi) const {
   const int n = grid_.n(), m = grid_.m();
   const double Om = pose.omega;
   const Vec2 W = unrotate(pose.angle, params_.freestream(t) - pose.velocity);
   for (int i = 0; i < n; ++i) {
-    psi_[i] = 0.0;
     const int k = i + n * m;
     const Vec2 X = grid_.position(k);
-    psi_[k] = W.x * X.y - W.y * X.x + 0.5 * Om * (X.x * X.x + X.y * X.y);
+    psi[k] = W.x * X.y - W.y * X.x + 0.5 * Om * (X.x * X.x + X.y * X.y);
   }
+}
+
+double OGridFlow::wall_circulation_target(const Pose& pose) const {
+  const Vec2 ap = unrotate(pose.angle, pose.acceleration);
+  double T = 0.0;
+  for (int i = 0; i < grid_.n(); ++i)
+    T += wall_[i].h * wall_acceleration_t(i, pose, ap);
+  return T / params_.nu;
+}
+
+void OGridFlow::start_impulsively(const Pose& pose) {
+  // The flow at t = 0: no vorticity inside, potential flow round the body, the wall's
+  // vorticity from Thom's formula and psi_b from the pressure condition (the wall-only
+  // version of the system above).
+  const int n = grid_.n(), m = grid_.m();
+  const double Om = pose.omega;
+  for (int i = 0; i < n; ++i)
+    psi_[i] = 0.0;
+  far_field_streamfunction(pose, 0.0, psi_);
   for (int k = n; k < n * m; ++k)
     psi_[k] = -grid_.h2(k) * (omega_[k] - 2.0 * Om);
   poisson_.solve(psi_);
-  // psi = psi_A + psi_b phi; choose psi_b so that the wall's vorticity flux balances the
-  // circulation of the wall's acceleration (single-valued pressure).
-  double S = 0.0, T = 0.0, Q = 0.0;
+  double S = 0.0, Q = 0.0;
   for (int i = 0; i < n; ++i) {
-    const double w0 = -wall_curvature(0.0, psi_[i + n]) / grid_.h2(i) + 2.0 * Om;
-    omega_[i] = w0;
-    S += d0_ * w0 + d1_ * omega_[i + n] + d2_ * omega_[i + 2 * n];
-    T += std::sqrt(grid_.h2(i)) * wall_acceleration_t(i, pose) / params_.nu;
-    Q += q_[i];
+    omega_[i] = -wall_curvature(0.0, psi_[i + n]) / grid_.h2(i) + 2.0 * Om;
+    S += d0_ * omega_[i] + d1_ * omega_[i + n] + d2_ * omega_[i + 2 * n];
+    Q += d0_ * (-wall_curvature(1.0, phi_[i + n]) / grid_.h2(i));
   }
-  psi_b_ = (T - S) / (d0_ * Q);
+  psi_b_ = (wall_circulation_target(pose) - S) / Q;
   for (int k = 0; k < grid_.nodes(); ++k)
     psi_[k] += psi_b_ * phi_[k];
   for (int i = 0; i < n; ++i)
-    omega_[i] += psi_b_ * q_[i];
+    omega_[i] += psi_b_ * (-wall_curvature(1.0, phi_[i + n]) / grid_.h2(i));
 }
 
 double OGridFlow::rhs(std::vector<double>& r) const {
   const int n = grid_.n(), m = grid_.m();
   const double de = grid_.d_eta(), ide2 = 1.0 / (de * de), nu = params_.nu;
-  const bool explicit_across = !params_.implicit_across;
   double cfl = 0.0;
 #pragma omp parallel for reduction(max : cfl) schedule(static)
   for (int j = 1; j < m; ++j) {
-    const double lo = grid_.lower(j), di = grid_.diag(j), up = grid_.upper(j);
     const double inv_dxi = 1.0 / grid_.dxi_dj(j);
     const double* w = omega_.data() + static_cast<std::size_t>(n) * j;
     const double* p = psi_.data() + static_cast<std::size_t>(n) * j;
@@ -140,11 +197,11 @@ double OGridFlow::rhs(std::vector<double>& r) const {
       const int ip = i + 1 == n ? 0 : i + 1, im = i == 0 ? n - 1 : i - 1;
       const int ip2 = ip + 1 == n ? 0 : ip + 1, im2 = im == 0 ? n - 1 : im - 1;
       const int k = i + n * j;
-      const double ih2 = 1.0 / grid_.h2(k);
+      const double ih2 = inv_h2_[k];
       const double psi_eta = (p[ip] - p[im]) / (2.0 * de);
       const double psi_j = 0.5 * (p[i + n] - p[i - n]);
-      const double Uz = psi_eta * ih2 * inv_dxi;       // d(index j)/dt
-      const double Ue = -psi_j * ih2 * inv_dxi;        // d(eta)/dt
+      const double Uz = psi_eta * ih2 * inv_dxi; // d(index j)/dt
+      const double Ue = -psi_j * ih2 * inv_dxi;  // d(eta)/dt
       double dz;
       if (j == 1 && Uz > 0)
         dz = 0.5 * (w[i + n] - w[i - n]);
@@ -154,10 +211,8 @@ double OGridFlow::rhs(std::vector<double>& r) const {
         dz = upwind3(Uz, j >= 2 ? w[i - 2 * n] : 0.0, w[i - n], w[i], w[i + n],
                      j <= m - 2 ? w[i + 2 * n] : 0.0);
       const double de_w = upwind3(Ue, w[im2], w[im], w[i], w[ip], w[ip2]) / de;
-      double diffusion = (w[ip] - 2.0 * w[i] + w[im]) * ide2;
-      if (explicit_across)
-        diffusion += lo * w[i - n] + di * w[i] + up * w[i + n];
-      r[k] = -(Uz * dz + Ue * de_w) + nu * ih2 * diffusion;
+      const double along = (w[ip] - 2.0 * w[i] + w[im]) * ide2;
+      r[k] = -(Uz * dz + Ue * de_w) + nu * ih2 * along;
       cfl = std::max(cfl, std::abs(Uz) + std::abs(Ue) / de);
     }
   }
@@ -168,11 +223,6 @@ StepStats OGridFlow::step(const Pose& pose) {
   const StepStats st = advance();
   set_pose(pose);
   return st;
-}
-
-void OGridFlow::set_pose(const Pose& pose) {
-  pose_ = pose;
-  solve_streamfunction(pose, t_);
 }
 
 StepStats OGridFlow::advance() {
@@ -186,49 +236,39 @@ StepStats OGridFlow::advance() {
   const double ca = have_old_ ? 1.5 : 1.0, cb = have_old_ ? -0.5 : 0.0;
   // The far-field line: zero where the relative flow enters, zero gradient where it leaves
   // (the sign of d(psi)/d(eta) there is the sign of the outward velocity).
-  double* far = omega_.data() + static_cast<std::size_t>(n) * m;
+  double* far = omega_p_.data() + static_cast<std::size_t>(n) * m;
   const double* far_psi = psi_.data() + static_cast<std::size_t>(n) * m;
   for (int i = 0; i < n; ++i) {
     const int ip = i + 1 == n ? 0 : i + 1, im = i == 0 ? n - 1 : i - 1;
     outflow_[i] = far_psi[ip] - far_psi[im] > 0;
     far[i] = outflow_[i] ? omega_[i + n * (m - 1)] : 0.0;
   }
-  if (!params_.implicit_across) {
-    for (int k = n; k < n * m; ++k)
-      omega_[k] += dt * (ca * r_[k] + cb * r_old_[k]);
-  } else {
-    // (1 - dt/2 nu/h^2 D) omega^{n+1} = omega^n + dt AB2 + dt/2 nu/h^2 D omega^n, D the
-    // second difference across; the wall and far-field values are those of step n.
-    for (int j = 1; j < m; ++j) {
-      const double lo = grid_.lower(j), di = grid_.diag(j), up = grid_.upper(j);
-      for (int i = 0; i < n; ++i) {
-        const int k = i + n * j;
-        const double beta = 0.5 * dt * nu / grid_.h2(k);
-        double rhs = omega_[k] + dt * (ca * r_[k] + cb * r_old_[k]) +
-                     beta * (lo * omega_[k - n] + di * omega_[k] + up * omega_[k + n]);
-        const double a = -beta * lo, b = 1.0 - beta * di, c = -beta * up;
-        if (j == 1)
-          rhs -= a * omega_[k - n];
-        if (j == m - 1)
-          rhs -= c * omega_[k + n];
-        const double cprev = j == 1 ? 0.0 : tri_c_[k - n];
-        const double dprev = j == 1 ? 0.0 : tri_d_[k - n];
-        const double denom = b - a * cprev;
-        tri_c_[k] = c / denom;
-        tri_d_[k] = (rhs - a * dprev) / denom;
-      }
+  // (1 - dt/2 nu/h^2 D) w^{n+1} = w^n + dt AB2 + dt/2 nu/h^2 D w^n (D the second difference
+  // across), solved here with a zero wall value: the particular part. set_pose adds the wall
+  // vorticity's response w0_i G_i.
+  for (int j = 1; j < m; ++j) {
+    const double lo = grid_.lower(j), di = grid_.diag(j), up = grid_.upper(j);
+    for (int i = 0; i < n; ++i) {
+      const int k = i + n * j;
+      const double beta = 0.5 * dt * nu * inv_h2_[k];
+      double rhs = omega_[k] + dt * (ca * r_[k] + cb * r_old_[k]) +
+                   beta * (lo * omega_[k - n] + di * omega_[k] + up * omega_[k + n]);
+      if (j == m - 1)
+        rhs += beta * up * far[i];
+      const double prev = j == 1 ? 0.0 : omega_p_[k - n];
+      omega_p_[k] = (rhs + beta * lo * prev) * tri_inv_[k];
     }
-    for (int i = 0; i < n; ++i)
-      omega_[i + n * (m - 1)] = tri_d_[i + n * (m - 1)];
-    for (int j = m - 2; j >= 1; --j)
-      for (int i = 0; i < n; ++i) {
-        const int k = i + n * j;
-        omega_[k] = tri_d_[k] - tri_c_[k] * omega_[k + n];
-      }
   }
-  for (int i = 0; i < n; ++i)
+  for (int j = m - 2; j >= 1; --j)
+    for (int i = 0; i < n; ++i) {
+      const int k = i + n * j;
+      omega_p_[k] -= tri_c_[k] * omega_p_[k + n];
+    }
+  for (int i = 0; i < n; ++i) {
+    omega_p_[i] = 0.0;
     if (outflow_[i])
-      far[i] = omega_[i + n * (m - 1)];
+      far[i] = omega_p_[i + n * (m - 1)];
+  }
   std::swap(r_, r_old_);
   have_old_ = true;
   t_ += dt;
@@ -236,24 +276,65 @@ StepStats OGridFlow::advance() {
   return st;
 }
 
+void OGridFlow::set_pose(const Pose& pose) {
+  pose_ = pose;
+  const int n = grid_.n(), m = grid_.m();
+  const double Om = pose.omega;
+  // The particular streamfunction: the particular vorticity, zero on the wall.
+  for (int i = 0; i < n; ++i)
+    psi_[i] = 0.0;
+  far_field_streamfunction(pose, t_, psi_);
+  for (int k = n; k < n * m; ++k)
+    psi_[k] = -grid_.h2(k) * (omega_p_[k] - 2.0 * Om);
+  poisson_.solve(psi_);
+  double flux = 0.0;
+  for (int i = 0; i < n; ++i) {
+    wall_rhs_(i) = 2.0 * Om * grid_.h2(i) / wall_c1_ - psi_[i + n] + wall_c2_ * psi_[i + 2 * n];
+    flux += d1_ * omega_p_[i + n] + d2_ * omega_p_[i + 2 * n];
+  }
+  wall_rhs_(n) = wall_circulation_target(pose) - flux;
+  const Eigen::VectorXd z = wall_lu_.solve(wall_rhs_);
+  psi_b_ = z(n);
+  // The vorticity at t + dt (particular part + each wall value's response along its line)
+  // and, from it, the streamfunction.
+  for (int i = 0; i < n; ++i) {
+    omega_[i] = z(i);
+    psi_[i] = psi_b_;
+  }
+  for (int j = 1; j < m; ++j) {
+    const std::size_t row = static_cast<std::size_t>(n) * j;
+    for (int i = 0; i < n; ++i) {
+      const std::size_t k = row + i;
+      omega_[k] = omega_p_[k] + z(i) * green_[k];
+      psi_[k] = -grid_.h2(static_cast<int>(k)) * (omega_[k] - 2.0 * Om);
+    }
+  }
+  for (int i = 0; i < n; ++i) {
+    const std::size_t k = static_cast<std::size_t>(n) * m + i;
+    omega_[k] = omega_p_[k];
+  }
+  poisson_.solve(psi_);
+}
+
 Forces OGridFlow::forces() const {
   const int n = grid_.n();
   const double de = grid_.d_eta(), nu = params_.nu, Om = pose_.omega;
   Vec2 fp, fv;
   double moment = 0.0, p = 0.0, g_prev = 0.0;
+  const Vec2 ap = unrotate(pose_.angle, pose_.acceleration);
   // Wall pressure from dp/deta = -h a_wall . e_eta + nu d(omega)/dxi (trapezoid, p_0 = 0; a
   // constant does not change the force on a closed body).
   for (int i = 0; i <= n; ++i) {
     const int k = i % n;
-    const double h = std::sqrt(grid_.h2(k));
+    const double h = wall_[k].h;
     const double w_xi = d0_ * omega_[k] + d1_ * omega_[k + n] + d2_ * omega_[k + 2 * n];
-    const double g = -h * wall_acceleration_t(k, pose_) + nu * w_xi;
+    const double g = -h * wall_acceleration_t(k, pose_, ap) + nu * w_xi;
     if (i > 0)
       p += 0.5 * de * (g_prev + g);
     g_prev = g;
     if (i == n)
       break;
-    const Vec2 X = grid_.position(k), en = grid_.e_xi(k), et = grid_.e_eta(k);
+    const Vec2 X = wall_[k].position, en = wall_[k].normal, et = wall_[k].tangent;
     const double ds = h * de;
     const Vec2 pres = (-p * ds) * en;
     const Vec2 visc = (nu * (omega_[k] - 2.0 * Om) * ds) * et;

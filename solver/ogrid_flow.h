@@ -19,7 +19,10 @@
 //     dp/ds = -a_wall . s + nu d(omega)/dn, integrated round the wall must vanish.
 // Time: Adams-Bashforth 2 for advection (third-order upwind in both index directions) and
 // the diffusion along the wall; the diffusion across (the stiff direction, cells of 1e-4 C at
-// the nose) Crank-Nicolson with the wall vorticity of the previous step.
+// the nose) Crank-Nicolson, with the wall vorticity at the new time solved together with it
+// by an influence matrix (no-slip by Thom's formula at every wall node, and psi_b): one
+// dense (N+1)^2 LU per run, a back-solve and two streamfunction solves per step. (With the
+// previous step's wall vorticity instead, CN diverged once nu dt / dn^2 > ~1 at the nose.)
 // Forces: surface integral of the wall pressure (from the balance above) and the shear
 // nu (omega - 2 Omega) s, on the grid's own wall nodes.
 #include "flow.h"
@@ -27,6 +30,7 @@
 #include "ogrid.h"
 #include "ogrid_poisson.h"
 
+#include <Eigen/Dense>
 #include <functional>
 #include <vector>
 
@@ -36,13 +40,12 @@ struct OGridFlowParams {
   double nu = 1e-4;
   double dt = 1e-4;
   double max_cfl = 1.0;                   // a step above this is divergence
-  bool implicit_across = true;            // Crank-Nicolson across (else all explicit)
   std::function<Vec2(double)> freestream = [](double) { return Vec2{1.0, 0.0}; };
 };
 
 // The largest stable step for speeds up to u_max: convective CFL `cfl` on the smallest
-// cell along the wall, and 0.8 of AB2's limit for the explicit diffusion.
-double ogrid_stable_dt(const OGrid& g, double nu, double u_max, double cfl, bool implicit_across);
+// cell along the wall, and 0.8 of AB2's limit for the explicit diffusion along the wall.
+double ogrid_stable_dt(const OGrid& g, double nu, double u_max, double cfl);
 
 class OGridFlow {
 public:
@@ -83,17 +86,30 @@ public:
 
 private:
   double rhs(std::vector<double>& r) const; // returns the CFL number of the current state
-  void solve_streamfunction(const Pose& pose, double t);
+  void start_impulsively(const Pose& pose);
+  void far_field_streamfunction(const Pose& pose, double t, std::vector<double>& psi) const;
+  double wall_circulation_target(const Pose& pose) const;
   double wall_curvature(double p0, double p1) const;
-  double wall_acceleration_t(int i, const Pose& pose) const; // a_wall . e_eta at wall node i
+  // a_wall . e_eta at wall node i; ap the pivot's acceleration in body axes
+  double wall_acceleration_t(int i, const Pose& pose, Vec2 ap) const;
 
   OGrid grid_;
   OGridFlowParams params_;
   OGridPoisson poisson_;
-  std::vector<double> omega_, psi_, r_, r_old_, phi_, q_, work_;
-  std::vector<double> tri_c_, tri_d_; // Crank-Nicolson sweep
-  std::vector<char> outflow_;         // far-field nodes where the flow leaves
+  std::vector<double> omega_, omega_p_, psi_, r_, r_old_, phi_, inv_h2_;
+  struct WallNode {
+    Vec2 position, normal, tangent;
+    double h;
+  };
+  std::vector<WallNode> wall_;
+  // Crank-Nicolson across: Thomas factors, and G, each line's response to a unit wall
+  // vorticity (the influence functions of the wall system).
+  std::vector<double> tri_c_, tri_inv_, green_;
+  Eigen::PartialPivLU<Eigen::MatrixXd> wall_lu_; // the wall vorticities and psi_b
+  Eigen::VectorXd wall_rhs_;
+  std::vector<char> outflow_; // far-field nodes where the flow leaves
   double s1_ = 0, s2_ = 0, d0_ = 0, d1_ = 0, d2_ = 0; // wall stencils in xi
+  double wall_c1_ = 0, wall_c2_ = 0;                 // wall vorticity from psi (c2 / c1)
   double psi_b_ = 0.0, t_ = 0.0;
   long long n_ = 0;
   bool have_old_ = false;

@@ -73,7 +73,7 @@ int run_prescribed(const CaseConfig& c, const std::filesystem::path& out,
   op.freestream = params.freestream;
   op.max_cfl = fc.max_cfl;
   if (body_fitted)
-    op.dt = fc.dt > 0 ? fc.dt : ogrid_stable_dt(OGrid(ospec), op.nu, u_scale, fc.cfl, true);
+    op.dt = fc.dt > 0 ? fc.dt : ogrid_stable_dt(OGrid(ospec), op.nu, u_scale, fc.cfl);
   params.dt = body_fitted ? op.dt : fc.dt > 0 ? fc.dt : stable_dt(grid, params.nu, u_scale, fc.cfl);
   params.max_cfl = fc.max_cfl;
   params.poisson = poisson_options(fc);

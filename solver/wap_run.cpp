@@ -150,7 +150,7 @@ int run_wap(const CaseConfig& c, const fs::path& out, const RunControl& control)
   OGridFlowParams op;
   if (body_fitted) {
     op.nu = fp.nu;
-    op.dt = ogrid_stable_dt(OGrid(ospec), op.nu, s.flow.u_max, w.cfl, op.implicit_across);
+    op.dt = ogrid_stable_dt(OGrid(ospec), op.nu, s.flow.u_max, w.cfl);
     op.max_cfl = s.flow.max_cfl;
   } else {
     fp.dt = stable_dt(grid, fp.nu, s.flow.u_max, w.cfl);

@@ -175,7 +175,8 @@ TEST(ConfigReader, EveryCaseKeyIsDocumented) {
   const std::string generic = "[flow]\nre = 100\n[body]\nshape = 'circle'\n[control_volume]\n"
                               "x_min = -2.0\nx_max = 2.0\ny_min = -2.0\ny_max = 2.0\n";
   for (const std::string& text :
-       {generic, std::string("[pitch]\nf_ratio = 5.0\n"),
+       {generic, std::string("[flow]\nsolver = 'ogrid'\n[body]\nshape = 'ellipse'\n"),
+        std::string("[pitch]\nf_ratio = 5.0\n"),
         std::string("[sea_state]\nforcing = 'unimodal'\n[pitch]\nf_ratio = 5.0\n"),
         std::string("[sea_state]\nforcing = 'sinusoid'\n[pitch]\nf_ratio = 5.0\n")})
     collect_keys(to_toml(parse_case(text, "x.toml")), "", used);

@@ -205,3 +205,34 @@ t_end = 8.0
   EXPECT_LT(cells[1], cells[0]);
   fs::remove_all(root);
 }
+
+// The body-fitted solver in a WAP run: resumes bit for bit, and its metrics say which solver.
+TEST(WapRun, BodyFittedRunResumesByteIdentical) {
+  const std::string text = std::string(kShortCase) +
+                           "solver = 'ogrid'\naround = 64\nwall_spacing = 0.01\n"
+                           "cfl = 0.3\n";
+  CaseConfig c = parse_case(text, "short_ogrid.toml");
+  c.wap->t_end = 0.6;
+  c.wap->checkpoint_every = 500;
+  const fs::path base = fs::temp_directory_path() / ("wap_og_" + std::to_string(::getpid()));
+  fs::remove_all(base);
+  ASSERT_EQ(run_wap(c, base / "whole", {}), 0);
+  RunControl stop;
+  int polls = 0;
+  stop.stop_requested = [&] { return ++polls == 701; };
+  ASSERT_EQ(run_wap(c, base / "split", stop), 4);
+  RunControl resume;
+  resume.resume = true;
+  ASSERT_EQ(run_wap(c, base / "split", resume), 0);
+  EXPECT_EQ(slurp(base / "whole/timeseries.csv"), slurp(base / "split/timeseries.csv"));
+  const nlohmann::json m = results(base / "whole");
+  EXPECT_EQ(m["status"], "finished");
+  EXPECT_EQ(m["solver"], "ogrid");
+  EXPECT_EQ(m["nx"], 64);
+  const auto rows = timeseries_rows(base / "whole");
+  ASSERT_FALSE(rows.empty());
+  for (const auto& r : rows)
+    for (double v : r)
+      ASSERT_TRUE(std::isfinite(v));
+  fs::remove_all(base);
+}

@@ -1,0 +1,208 @@
+// The body-fitted O-grid solver: the streamfunction solve, potential-flow added mass, symmetry,
+// bit-exact restarts, and a coarse version of the prescribed heaving and pitching foil against
+// the OpenFOAM reference (cases/validation/reference).
+#include "history_compare.h"
+#include "ogrid_flow.h"
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <gtest/gtest.h>
+#include <numbers>
+#include <random>
+
+using namespace wap;
+
+namespace {
+constexpr double pi = std::numbers::pi;
+
+OGridSpec coarse_spec() {
+  OGridSpec s;
+  s.around = 96;
+  s.wall_spacing = 5e-3;
+  s.growth = 1.08;
+  s.far_field = 10.0;
+  return s;
+}
+
+// The prescribed case of cases/validation/heave_pitch_foil.toml.
+Pose heave_pitch(double t) {
+  const double w = 2 * pi * 0.2, A = 0.5, th = 0.35, ph = -pi / 2;
+  Pose q;
+  q.position = {0, A * std::sin(w * t)};
+  q.velocity = {0, A * w * std::cos(w * t)};
+  q.acceleration = {0, -A * w * w * std::sin(w * t)};
+  q.angle = th * std::sin(w * t + ph);
+  q.omega = th * w * std::cos(w * t + ph);
+  q.alpha = -th * w * w * std::sin(w * t + ph);
+  return q;
+}
+} // namespace
+
+TEST(OGrid, GeometryPutsTheWallOnTheEllipse) {
+  const OGridSpec s = coarse_spec();
+  const OGrid g(s);
+  for (int i = 0; i < g.n(); ++i) {
+    const Vec2 p = g.position(i) - s.centre;
+    EXPECT_NEAR(p.x * p.x / (s.a * s.a) + p.y * p.y / (s.b * s.b), 1.0, 1e-12);
+    // outward normal is the ellipse's gradient direction
+    const Vec2 n = g.e_xi(i);
+    const Vec2 grad{p.x / (s.a * s.a), p.y / (s.b * s.b)};
+    EXPECT_NEAR(cross(n, grad), 0.0, 1e-9 * std::hypot(grad.x, grad.y));
+    EXPECT_GT(dot(n, grad), 0.0);
+  }
+  // first cells: b * wall_spacing at the nose, a * wall_spacing at mid-chord
+  EXPECT_NEAR(std::sqrt(g.h2(0)) * (g.xi(1) - g.xi(0)), s.b * s.wall_spacing, 1e-12);
+  EXPECT_NEAR(std::sqrt(g.h2(g.n() / 4)) * (g.xi(1) - g.xi(0)), s.a * s.wall_spacing, 1e-12);
+  const Vec2 far = g.position(g.n() * g.m()) - s.centre;
+  EXPECT_NEAR(far.x, s.far_field, 1e-9);
+}
+
+TEST(OGrid, StreamfunctionSolveInvertsItsOperator) {
+  const OGrid g(coarse_spec());
+  OGridPoisson poisson(g);
+  const int n = g.n(), m = g.m();
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> u(-1, 1);
+  std::vector<double> psi(g.nodes()), work(g.nodes());
+  for (double& v : psi)
+    v = u(rng);
+  // work = the discrete operator applied to psi on the interior, psi's boundary rows kept
+  const double ide2 = 1.0 / (g.d_eta() * g.d_eta());
+  for (int j = 0; j <= m; ++j)
+    for (int i = 0; i < n; ++i) {
+      const int k = i + n * j;
+      if (j == 0 || j == m) {
+        work[k] = psi[k];
+        continue;
+      }
+      const int ip = (i + 1) % n, im = (i + n - 1) % n;
+      work[k] = g.lower(j) * psi[k - n] + g.diag(j) * psi[k] + g.upper(j) * psi[k + n] +
+                (psi[ip + n * j] - 2 * psi[k] + psi[im + n * j]) * ide2;
+    }
+  poisson.solve(work);
+  double err = 0;
+  for (int k = 0; k < g.nodes(); ++k)
+    err = std::max(err, std::abs(work[k] - psi[k]));
+  EXPECT_LT(err, 1e-9);
+}
+
+// An ellipse accelerated from rest across its chord feels -m_a a with m_a = pi a^2 (potential
+// flow) once the wall's vortex sheet has formed; rotated about the pivot, the moment is
+// -(pi/8 (a^2 - b^2)^2 + pi a^2 d^2) alpha and the force -pi a^2 d alpha.
+TEST(OGridFlow, AcceleratedEllipseFeelsThePotentialFlowAddedMass) {
+  const OGridSpec s = coarse_spec();
+  const double a = s.a, b = s.b, d = s.centre.x;
+  for (int mode = 0; mode < 2; ++mode) {
+    OGridFlowParams p;
+    p.nu = 1e-4;
+    p.freestream = [](double) { return Vec2{0, 0}; };
+    p.dt = 2e-4;
+    p.max_cfl = 5;
+    auto pose = [mode](double t) {
+      Pose q;
+      if (mode == 0) {
+        q.position = {0, 0.5 * t * t};
+        q.velocity = {0, t};
+        q.acceleration = {0, 1};
+      } else {
+        q.angle = 0.5 * t * t;
+        q.omega = t;
+        q.alpha = 1;
+      }
+      return q;
+    };
+    OGridFlow f(s, p, pose(0));
+    while (f.time() < 0.04 - 1e-12)
+      f.step(pose(f.time() + p.dt));
+    const Forces F = f.forces();
+    if (mode == 0) {
+      EXPECT_NEAR(F.force.y, -pi * a * a, 0.02 * pi * a * a);
+      EXPECT_NEAR(F.force.x, 0.0, 1e-10);
+    } else {
+      const double I_added = pi / 8 * std::pow(a * a - b * b, 2) + pi * a * a * d * d;
+      EXPECT_NEAR(F.moment, -I_added, 0.03 * I_added);
+      EXPECT_NEAR(F.force.y, -pi * a * a * d, 0.03 * pi * a * a * d);
+    }
+  }
+}
+
+TEST(OGridFlow, SymmetricFoilHasNoLiftAndADrag) {
+  OGridFlowParams p;
+  p.nu = 1e-3;
+  p.dt = ogrid_stable_dt(OGrid(coarse_spec()), p.nu, 2.0, 0.2);
+  OGridFlow f(coarse_spec(), p, Pose{});
+  while (f.time() < 0.5)
+    f.step(Pose{});
+  const Forces F = f.forces();
+  EXPECT_NEAR(F.force.y, 0.0, 1e-9);
+  EXPECT_NEAR(F.moment, 0.0, 1e-9);
+  // Re = 1000 at t = 0.6: a positive drag, friction a part of it
+  EXPECT_GT(F.force.x, 0.0);
+  EXPECT_GT(F.viscous_force.x, 0.0);
+  EXPECT_LT(F.force.x, 0.2);
+}
+
+TEST(OGridFlow, SavedStateContinuesBitForBit) {
+  OGridFlowParams p;
+  p.nu = 1e-4;
+  p.dt = ogrid_stable_dt(OGrid(coarse_spec()), p.nu, 3.0, 0.2);
+  OGridFlow a(coarse_spec(), p, heave_pitch(0));
+  for (int k = 0; k < 50; ++k)
+    a.step(heave_pitch(a.time() + p.dt));
+  std::vector<double> state;
+  a.save(state);
+  OGridFlow b(coarse_spec(), p, heave_pitch(0));
+  b.load(state);
+  for (int k = 0; k < 30; ++k) {
+    a.step(heave_pitch(a.time() + p.dt));
+    b.step(heave_pitch(b.time() + p.dt));
+  }
+  EXPECT_EQ(a.time(), b.time());
+  EXPECT_EQ(a.vorticity(), b.vorticity());
+  EXPECT_EQ(a.forces().moment, b.forces().moment);
+  // set_pose again with the same pose changes nothing (coupling sub-iterations)
+  const double m = a.forces().moment;
+  a.set_pose(a.pose());
+  EXPECT_EQ(a.forces().moment, m);
+}
+
+// A coarse version (128 cells round, far field 10 C) of the prescribed case against the
+// body-fitted OpenFOAM reference over the second period (t in [5, 10]).
+TEST(OGridFlow, CoarseHeavingPitchingFoilFollowsTheReference) {
+  OGridFlowParams p;
+  p.nu = 1e-4;
+  p.dt = ogrid_stable_dt(OGrid(coarse_spec()), p.nu, 3.0, 0.2);
+  OGridSpec spec = coarse_spec();
+  spec.around = 128;
+  spec.wall_spacing = 2e-3;
+  spec.growth = 1.05;
+  p.dt = ogrid_stable_dt(OGrid(spec), p.nu, 3.0, 0.2);
+  OGridFlow f(spec, p, heave_pitch(0));
+  History run;
+  for (const char* q : {"CT", "CL", "CM"})
+    run.columns[q];
+  while (f.time() < 10.0) {
+    f.step(heave_pitch(f.time() + p.dt));
+    if (f.steps() % 10 == 0) {
+      const Forces F = f.forces();
+      run.t.push_back(f.time());
+      run.columns["CT"].push_back(-2 * F.force.x);
+      run.columns["CL"].push_back(2 * F.force.y);
+      run.columns["CM"].push_back(2 * F.moment);
+    }
+  }
+  const History ref = read_history(std::string(WAP_SOURCE_DIR) +
+                                   "/cases/validation/reference/heave_pitch_foil_openfoam_g2.csv");
+  const HistoryComparison c = compare_histories(run, ref, 5.0, 10.0);
+  ASSERT_EQ(c.quantities.size(), 3u);
+  for (const QuantityComparison& q : c.quantities) {
+    std::printf("%s: mean %.4f (ref %.4f), amplitude %.4f (ref %.4f), corr %.3f, rel.rms %.3f\n",
+                q.name.c_str(), q.mean, q.mean_ref, q.amplitude, q.amplitude_ref, q.correlation,
+                q.rel_rms_diff);
+    SCOPED_TRACE(q.name);
+    EXPECT_GT(q.correlation, 0.93);
+    EXPECT_LT(std::abs(q.amplitude_error()), 0.15);
+  }
+  EXPECT_LT(std::abs(c.quantities[0].mean_error()), 0.10); // C_T (+8 % on this grid)
+}
