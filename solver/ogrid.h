@@ -23,8 +23,8 @@ struct OGridSpec {
   Vec2 centre{0.4, 0.0};    // ellipse centre in the body frame (pivot at the origin)
   int around = 256;         // N, cells round the body (even)
   double far_field = 20.0;  // distance of the outer boundary from the centre, chords
-  double wall_spacing = 2e-3;
-  double growth = 1.06;
+  double wall_spacing = 1e-3;
+  double growth = 1.03;
   double aspect = 1.0;
 };
 

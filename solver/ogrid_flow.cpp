@@ -2,6 +2,7 @@
 
 #include <Eigen/Dense>
 #include <algorithm>
+#include <memory>
 #include <cmath>
 #include <complex>
 #include <numbers>
@@ -43,7 +44,7 @@ OGridFlow::OGridFlow(const OGridSpec& spec, OGridFlowParams params, const Pose& 
     : grid_(spec), params_(std::move(params)), poisson_(grid_) {
   if (!(params_.nu > 0) || !(params_.dt > 0))
     throw std::invalid_argument("O-grid flow: nu and dt must be positive");
-  const int nodes = grid_.nodes(), n = grid_.n(), m = grid_.m();
+  const int nodes = grid_.nodes(), n = grid_.n();
   omega_.assign(nodes, 0.0);
   omega_p_.assign(nodes, 0.0);
   psi_.assign(nodes, 0.0);
@@ -63,42 +64,54 @@ OGridFlow::OGridFlow(const OGridSpec& spec, OGridFlowParams params, const Pose& 
     wall_c1_ = 2.0 * s2_ * s2_ * s2_ / D;
     wall_c2_ = (2.0 * s1_ * s1_ * s1_ / D) / wall_c1_;
   }
-  const double dt = params_.dt, nu = params_.nu;
   inv_h2_.resize(nodes);
   for (int k = 0; k < nodes; ++k)
     inv_h2_[k] = 1.0 / grid_.h2(k);
   wall_.resize(n);
   for (int i = 0; i < n; ++i)
     wall_[i] = {grid_.position(i), grid_.e_xi(i), grid_.e_eta(i), std::sqrt(grid_.h2(i))};
+  // The harmonic function that is 1 on the wall and 0 at the far field.
+  phi_.assign(nodes, 0.0);
+  for (int i = 0; i < n; ++i)
+    phi_[i] = 1.0;
+  poisson_.solve(phi_);
+  wall_rhs_.resize(n + 1);
+  dt_prev_ = params_.dt;
+  pose_ = initial;
+  start_impulsively(initial);
+}
+
+const OGridFlow::Implicit& OGridFlow::implicit(int level) {
+  if (implicit_[level])
+    return *implicit_[level];
+  const int nodes = grid_.nodes(), n = grid_.n(), m = grid_.m();
+  const double dt = params_.dt / (1 << level), nu = params_.nu;
+  auto made = std::make_unique<Implicit>();
+  Implicit& op = *made;
   // Crank-Nicolson across: (1 - beta D) w = rhs per line i, beta = dt nu / (2 h^2); its
   // Thomas factors, and G, the response of each line to a unit wall vorticity.
-  tri_c_.assign(nodes, 0.0);
-  tri_inv_.assign(nodes, 0.0);
-  green_.assign(nodes, 0.0);
+  op.tri_c.assign(nodes, 0.0);
+  op.tri_inv.assign(nodes, 0.0);
+  op.green.assign(nodes, 0.0);
   for (int j = 1; j < m; ++j)
     for (int i = 0; i < n; ++i) {
       const int k = i + n * j;
       const double beta = 0.5 * dt * nu * inv_h2_[k];
       const double a = -beta * grid_.lower(j), b = 1.0 - beta * grid_.diag(j);
       const double c = -beta * grid_.upper(j);
-      const double cprev = j == 1 ? 0.0 : tri_c_[k - n];
-      tri_inv_[k] = 1.0 / (b - a * cprev);
-      tri_c_[k] = c * tri_inv_[k];
+      const double cprev = j == 1 ? 0.0 : op.tri_c[k - n];
+      op.tri_inv[k] = 1.0 / (b - a * cprev);
+      op.tri_c[k] = c * op.tri_inv[k];
       // forward sweep of the unit wall value (right-hand side -a on line 1 only)
-      green_[k] = ((j == 1 ? -a : 0.0) - a * (j == 1 ? 0.0 : green_[k - n])) * tri_inv_[k];
+      op.green[k] = ((j == 1 ? -a : 0.0) - a * (j == 1 ? 0.0 : op.green[k - n])) * op.tri_inv[k];
     }
   for (int j = m - 2; j >= 1; --j)
     for (int i = 0; i < n; ++i) {
       const int k = i + n * j;
-      green_[k] -= tri_c_[k] * green_[k + n];
+      op.green[k] -= op.tri_c[k] * op.green[k + n];
     }
   for (int i = 0; i < n; ++i)
-    green_[i] = 1.0;
-  // The harmonic function that is 1 on the wall and 0 at the far field.
-  phi_.assign(nodes, 0.0);
-  for (int i = 0; i < n; ++i)
-    phi_[i] = 1.0;
-  poisson_.solve(phi_);
+    op.green[i] = 1.0;
   // The wall system: unknowns the wall vorticities and psi_b. Row i (divided by c1) is the
   // no-slip wall vorticity above,
   //   w0_i h_i^2 / c1 + (psi_1 - psi_b) - c2/c1 (psi_2 - psi_b) = 2 Omega h_i^2 / c1,
@@ -109,20 +122,19 @@ OGridFlow::OGridFlow(const OGridSpec& spec, OGridFlowParams params, const Pose& 
   for (int jj = 0; jj < n; ++jj) {
     std::fill(col.begin(), col.end(), 0.0);
     for (int j = 1; j < m; ++j)
-      col[jj + n * j] = -grid_.h2(jj + n * j) * green_[jj + n * j];
+      col[jj + n * j] = -grid_.h2(jj + n * j) * op.green[jj + n * j];
     poisson_.solve(col);
     for (int i = 0; i < n; ++i)
       A(i, jj) = col[i + n] - wall_c2_ * col[i + 2 * n];
-    A(n, jj) = d0_ + d1_ * green_[jj + n] + d2_ * green_[jj + 2 * n];
+    A(n, jj) = d0_ + d1_ * op.green[jj + n] + d2_ * op.green[jj + 2 * n];
   }
   for (int i = 0; i < n; ++i) {
     A(i, i) += grid_.h2(i) / wall_c1_;
     A(i, n) = phi_[i + n] - 1.0 - wall_c2_ * (phi_[i + 2 * n] - 1.0);
   }
-  wall_lu_ = Eigen::PartialPivLU<Eigen::MatrixXd>(A);
-  wall_rhs_.resize(n + 1);
-  pose_ = initial;
-  start_impulsively(initial);
+  op.wall_lu = Eigen::PartialPivLU<Eigen::MatrixXd>(A);
+  implicit_[level] = std::move(made);
+  return op;
 }
 
 double OGridFlow::wall_curvature(double p0, double p1) const {
@@ -216,24 +228,65 @@ double OGridFlow::rhs(std::vector<double>& r) const {
       cfl = std::max(cfl, std::abs(Uz) + std::abs(Ue) / de);
     }
   }
-  return cfl * params_.dt;
+  return cfl;
 }
 
 StepStats OGridFlow::step(const Pose& pose) {
-  const StepStats st = advance();
+  const StepStats st = advance(pose);
   set_pose(pose);
   return st;
 }
 
-StepStats OGridFlow::advance() {
-  const int n = grid_.n(), m = grid_.m();
-  const double dt = params_.dt, nu = params_.nu;
+namespace {
+// The pose a fraction f of the way from a to b (the substeps' poses inside one step).
+Pose between(const Pose& a, const Pose& b, double f) {
+  auto mix = [f](double x, double y) { return x + f * (y - x); };
+  Pose p;
+  p.position = {mix(a.position.x, b.position.x), mix(a.position.y, b.position.y)};
+  p.velocity = {mix(a.velocity.x, b.velocity.x), mix(a.velocity.y, b.velocity.y)};
+  p.acceleration = {mix(a.acceleration.x, b.acceleration.x),
+                    mix(a.acceleration.y, b.acceleration.y)};
+  p.angle = mix(a.angle, b.angle);
+  p.omega = mix(a.omega, b.omega);
+  p.alpha = mix(a.alpha, b.alpha);
+  return p;
+}
+} // namespace
+
+StepStats OGridFlow::advance(const Pose& target) {
+  const double dt = params_.dt;
+  double rate = rhs(r_);
+  // Substeps: the smallest power of two that keeps the advective CFL number at or below
+  // target_cfl (the nose's suction peak can run at several times the free stream).
+  int level = 0;
+  while (level < kLevels - 1 && rate * dt / (1 << level) > params_.target_cfl)
+    ++level;
+  const int substeps = 1 << level;
+  const double dt_in = dt / substeps;
   StepStats st;
-  st.cfl = rhs(r_);
-  if (!(st.cfl <= params_.max_cfl))
-    throw DivergenceError("O-grid: CFL " + std::to_string(st.cfl) + " at t = " +
-                          std::to_string(t_));
-  const double ca = have_old_ ? 1.5 : 1.0, cb = have_old_ ? -0.5 : 0.0;
+  const Pose start = pose_;
+  for (int k = 0; k < substeps; ++k) {
+    if (k > 0)
+      rate = rhs(r_);
+    st.cfl = std::max(st.cfl, rate * dt_in);
+    if (!(rate * dt_in <= params_.max_cfl))
+      throw DivergenceError("O-grid: CFL " + std::to_string(rate * dt_in) + " at t = " +
+                            std::to_string(t_));
+    substep(implicit(level), dt_in);
+    if (k + 1 < substeps)
+      solve_wall(implicit(level), between(start, target, double(k + 1) / substeps));
+  }
+  level_ = level;
+  ++n_;
+  return st;
+}
+
+void OGridFlow::substep(const Implicit& op, double dt) {
+  const int n = grid_.n(), m = grid_.m();
+  const double nu = params_.nu;
+  // Adams-Bashforth 2 for a step dt after one of dt_prev_ (Euler on the first).
+  const double ratio = have_old_ ? dt / dt_prev_ : 0.0;
+  const double ca = 1.0 + 0.5 * ratio, cb = -0.5 * ratio;
   // The far-field line: zero where the relative flow enters, zero gradient where it leaves
   // (the sign of d(psi)/d(eta) there is the sign of the outward velocity).
   double* far = omega_p_.data() + static_cast<std::size_t>(n) * m;
@@ -244,8 +297,8 @@ StepStats OGridFlow::advance() {
     far[i] = outflow_[i] ? omega_[i + n * (m - 1)] : 0.0;
   }
   // (1 - dt/2 nu/h^2 D) w^{n+1} = w^n + dt AB2 + dt/2 nu/h^2 D w^n (D the second difference
-  // across), solved here with a zero wall value: the particular part. set_pose adds the wall
-  // vorticity's response w0_i G_i.
+  // across), solved here with a zero wall value: the particular part. solve_wall adds the
+  // wall vorticity's response w0_i G_i.
   for (int j = 1; j < m; ++j) {
     const double lo = grid_.lower(j), di = grid_.diag(j), up = grid_.upper(j);
     for (int i = 0; i < n; ++i) {
@@ -256,13 +309,13 @@ StepStats OGridFlow::advance() {
       if (j == m - 1)
         rhs += beta * up * far[i];
       const double prev = j == 1 ? 0.0 : omega_p_[k - n];
-      omega_p_[k] = (rhs + beta * lo * prev) * tri_inv_[k];
+      omega_p_[k] = (rhs + beta * lo * prev) * op.tri_inv[k];
     }
   }
   for (int j = m - 2; j >= 1; --j)
     for (int i = 0; i < n; ++i) {
       const int k = i + n * j;
-      omega_p_[k] -= tri_c_[k] * omega_p_[k + n];
+      omega_p_[k] -= op.tri_c[k] * omega_p_[k + n];
     }
   for (int i = 0; i < n; ++i) {
     omega_p_[i] = 0.0;
@@ -271,12 +324,15 @@ StepStats OGridFlow::advance() {
   }
   std::swap(r_, r_old_);
   have_old_ = true;
+  dt_prev_ = dt;
   t_ += dt;
-  ++n_;
-  return st;
 }
 
 void OGridFlow::set_pose(const Pose& pose) {
+  solve_wall(implicit(level_), pose);
+}
+
+void OGridFlow::solve_wall(const Implicit& op, const Pose& pose) {
   pose_ = pose;
   const int n = grid_.n(), m = grid_.m();
   const double Om = pose.omega;
@@ -293,10 +349,11 @@ void OGridFlow::set_pose(const Pose& pose) {
     flux += d1_ * omega_p_[i + n] + d2_ * omega_p_[i + 2 * n];
   }
   wall_rhs_(n) = wall_circulation_target(pose) - flux;
-  const Eigen::VectorXd z = wall_lu_.solve(wall_rhs_);
+  wall_z_ = op.wall_lu.solve(wall_rhs_);
+  const Eigen::VectorXd& z = wall_z_;
   psi_b_ = z(n);
-  // The vorticity at t + dt (particular part + each wall value's response along its line)
-  // and, from it, the streamfunction.
+  // The vorticity at the new time (particular part + each wall value's response along its
+  // line) and, from it, the streamfunction.
   for (int i = 0; i < n; ++i) {
     omega_[i] = z(i);
     psi_[i] = psi_b_;
@@ -305,7 +362,7 @@ void OGridFlow::set_pose(const Pose& pose) {
     const std::size_t row = static_cast<std::size_t>(n) * j;
     for (int i = 0; i < n; ++i) {
       const std::size_t k = row + i;
-      omega_[k] = omega_p_[k] + z(i) * green_[k];
+      omega_[k] = omega_p_[k] + z(i) * op.green[k];
       psi_[k] = -grid_.h2(static_cast<int>(k)) * (omega_[k] - 2.0 * Om);
     }
   }
@@ -417,8 +474,8 @@ void OGridFlow::save(std::vector<double>& out) const {
                            pose_.acceleration.y,
                            pose_.alpha,
                            static_cast<double>(nodes),
-                           0.0,
-                           0.0};
+                           dt_prev_,
+                           static_cast<double>(level_)};
   std::copy(head, head + 16, h);
 }
 
@@ -440,6 +497,10 @@ void OGridFlow::load(const std::vector<double>& in) {
   pose_.omega = h[9];
   pose_.acceleration = {h[10], h[11]};
   pose_.alpha = h[12];
+  dt_prev_ = h[14];
+  level_ = static_cast<int>(h[15]);
+  if (level_ < 0 || level_ >= kLevels)
+    throw std::invalid_argument("O-grid state: substep level out of range");
 }
 
 } // namespace wap

@@ -31,7 +31,9 @@
 #include "ogrid_poisson.h"
 
 #include <Eigen/Dense>
+#include <array>
 #include <functional>
+#include <memory>
 #include <vector>
 
 namespace wap {
@@ -39,7 +41,8 @@ namespace wap {
 struct OGridFlowParams {
   double nu = 1e-4;
   double dt = 1e-4;
-  double max_cfl = 1.0;                   // a step above this is divergence
+  double max_cfl = 1.0;    // a substep above this is divergence
+  double target_cfl = 0.4; // substeps (2, 4 or 8) when a step of dt would exceed this
   std::function<Vec2(double)> freestream = [](double) { return Vec2{1.0, 0.0}; };
 };
 
@@ -56,12 +59,13 @@ public:
   // Advances by dt; `pose` is the body's pose at t + dt. The same as advance() then
   // set_pose(pose).
   StepStats step(const Pose& pose);
-  // The vorticity transport to t + dt, which needs only the state at t: the interior
-  // vorticity at t + dt does not depend on where the body is then.
-  StepStats advance();
+  // The vorticity transport to t + dt, in substeps when the CFL number asks for them (the
+  // intermediate poses interpolated between the current one and `target`). Apart from its
+  // last substep's wall solve it needs only the state at t.
+  StepStats advance(const Pose& target);
   // The streamfunction and the wall vorticity for the body at `pose` at the current time
   // (after advance()). May be called again with another pose: a coupling sub-iteration costs
-  // one Poisson solve, not a step.
+  // two streamfunction solves, not a step.
   void set_pose(const Pose& pose);
 
   // Force on the body (lab frame, density 1) and moment about the pivot, at the current time
@@ -85,7 +89,18 @@ public:
   void load(const std::vector<double>& in);
 
 private:
-  double rhs(std::vector<double>& r) const; // returns the CFL number of the current state
+  // The implicit part for substeps of dt / 2^level: Crank-Nicolson factors across, the
+  // wall-vorticity influence functions G and the LU of the wall system. Built on first use.
+  struct Implicit {
+    std::vector<double> tri_c, tri_inv, green;
+    Eigen::PartialPivLU<Eigen::MatrixXd> wall_lu;
+  };
+  static constexpr int kLevels = 4;
+  const Implicit& implicit(int level);
+  void substep(const Implicit& op, double dt);
+  void solve_wall(const Implicit& op, const Pose& pose);
+  // The explicit terms into r; returns the advective CFL rate (CFL number per unit time).
+  double rhs(std::vector<double>& r) const;
   void start_impulsively(const Pose& pose);
   void far_field_streamfunction(const Pose& pose, double t, std::vector<double>& psi) const;
   double wall_circulation_target(const Pose& pose) const;
@@ -102,11 +117,10 @@ private:
     double h;
   };
   std::vector<WallNode> wall_;
-  // Crank-Nicolson across: Thomas factors, and G, each line's response to a unit wall
-  // vorticity (the influence functions of the wall system).
-  std::vector<double> tri_c_, tri_inv_, green_;
-  Eigen::PartialPivLU<Eigen::MatrixXd> wall_lu_; // the wall vorticities and psi_b
-  Eigen::VectorXd wall_rhs_;
+  std::array<std::unique_ptr<Implicit>, kLevels> implicit_;
+  Eigen::VectorXd wall_rhs_, wall_z_;
+  int level_ = 0;        // substep level of the last step (set_pose solves its wall)
+  double dt_prev_ = 0.0; // the last substep's length (variable-step AB2)
   std::vector<char> outflow_; // far-field nodes where the flow leaves
   double s1_ = 0, s2_ = 0, d0_ = 0, d1_ = 0, d2_ = 0; // wall stencils in xi
   double wall_c1_ = 0, wall_c2_ = 0;                 // wall vorticity from psi (c2 / c1)

@@ -113,12 +113,14 @@ PresetGrid preset_grid(const std::string& preset) {
 }
 
 PresetOGrid preset_ogrid(const std::string& preset) {
+  // Cells round the foil set the mid-chord spacing (0.016, 0.012, 0.008 C) and, at the nose,
+  // the time step; the first spacing across is 4e-5 C at the nose, 5e-4 C at mid-chord.
   if (preset == "coarse")
-    return {192, 3e-3};
+    return {192, 1e-3};
   if (preset == "medium")
-    return {256, 2e-3};
+    return {256, 1e-3};
   if (preset == "paper")
-    return {384, 1.5e-3};
+    return {384, 1e-3};
   throw InputError("simulation.preset: unknown preset '" + preset +
                    "' (allowed: coarse, medium, paper)");
 }
