@@ -72,6 +72,14 @@ head -c 300 /dev/urandom > "$tmp/binary.toml"
 "$WAP" sea-state --case "$tmp/binary.toml" > /dev/null 2>&1; rc=$?
 [ $rc -eq 2 ]; check "binary case file gives exit 2" $?
 
+# wap compare: a history against itself is exact; a malformed history is an input error.
+ref="$src/cases/validation/reference/heave_pitch_foil_openfoam_g2.csv"
+"$WAP" compare "$ref" "$ref" --from 5 --to 15 --json > "$tmp/c.json"; check "compare exit 0" $?
+python3 -c "import json,sys; j=json.load(open('$tmp/c.json')); sys.exit(0 if j['CT']['rel_rms_diff']==0 and abs(j['CT']['mean']-0.1650)<5e-4 and j['CM']['correlation']>0.999999 else 1)"
+check "compare: the reference against itself (mean C_T 0.1650, no difference)" $?
+printf 't,CT\n1,0.5\n2,oops\n' > "$tmp/h.csv"
+bad "h.csv:3: column 'CT' is not a finite number" compare "$tmp/h.csv" "$ref"
+
 "$WAP" --help > /dev/null; check "wap --help exit 0" $?
 "$WAP" sea-state --help | grep -q "hs-wind"; check "sea-state --help lists --hs-wind" $?
 

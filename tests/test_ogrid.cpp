@@ -1,6 +1,7 @@
 // The body-fitted O-grid solver: the streamfunction solve, potential-flow added mass, symmetry,
 // bit-exact restarts, and a coarse version of the prescribed heaving and pitching foil against
 // the OpenFOAM reference (cases/validation/reference).
+#include "foil_flow.h"
 #include "history_compare.h"
 #include "ogrid_flow.h"
 
@@ -205,4 +206,38 @@ TEST(OGridFlow, CoarseHeavingPitchingFoilFollowsTheReference) {
     EXPECT_LT(std::abs(q.amplitude_error()), 0.15);
   }
   EXPECT_LT(std::abs(c.quantities[0].mean_error()), 0.10); // C_T (+8 % on this grid)
+}
+
+// Field snapshots of an O-grid flow: the lab-frame velocity far from the body is the free
+// stream, the body's cells are masked, and the vorticity is finite.
+TEST(OGridFlow, SnapshotSamplesTheLabFrameFlow) {
+  OGridFlowParams p;
+  p.nu = 1e-3;
+  p.dt = ogrid_stable_dt(OGrid(coarse_spec()), p.nu, 2.0, 0.2);
+  Pose pose;
+  pose.position = {0.0, 0.3};
+  pose.angle = 0.2;
+  OGridFlow f(coarse_spec(), p, pose);
+  for (int k = 0; k < 20; ++k)
+    f.step(pose);
+  const auto shape = make_ellipse(0.5, 0.04, {0.4, 0.0});
+  const FieldSnapshot s = ogrid_snapshot(f, shape.get(), pose, {-1.0, 3.0, -1.5, 1.5}, 0.02);
+  ASSERT_EQ(s.x.size(), 201u);
+  ASSERT_EQ(s.y.size(), 151u);
+  ASSERT_EQ(s.u.size(), 200u * 150u);
+  int masked = 0;
+  for (std::size_t c = 0; c < s.mask.size(); ++c) {
+    const double xc = 0.5 * (s.x[c % 200] + s.x[c % 200 + 1]);
+    const double yc = 0.5 * (s.y[c / 200] + s.y[c / 200 + 1]);
+    const bool inside = shape->inside(Placement(pose).to_body({xc, yc}));
+    EXPECT_EQ(s.mask[c] == 1.0f, inside) << xc << " " << yc;
+    masked += inside;
+  }
+  EXPECT_GT(masked, 20);
+  // a corner of the box, 1.5 C from the foil: close to the free stream
+  EXPECT_NEAR(s.u[0], 1.0, 0.1);
+  EXPECT_NEAR(s.v[0], 0.0, 0.1);
+  for (float w : s.vorticity)
+    ASSERT_TRUE(std::isfinite(w));
+  EXPECT_EQ(s.outline.size(), 256u);
 }
