@@ -76,6 +76,7 @@ OGridFlow::OGridFlow(const OGridSpec& spec, OGridFlowParams params, const Pose& 
     phi_[i] = 1.0;
   poisson_.solve(phi_);
   wall_rhs_.resize(n + 1);
+  near_wall_.assign(2 * static_cast<std::size_t>(n), 0.0);
   dt_prev_ = params_.dt;
   pose_ = initial;
   start_impulsively(initial);
@@ -112,6 +113,16 @@ const OGridFlow::Implicit& OGridFlow::implicit(int level) {
     }
   for (int i = 0; i < n; ++i)
     op.green[i] = 1.0;
+  // G decays away from the wall within a few diffusion lengths sqrt(nu dt); beyond the last
+  // line where it exceeds 1e-17 of the wall value it is dropped (below round-off of w0).
+  op.support = 1;
+  for (int j = 1; j < m; ++j)
+    for (int i = 0; i < n; ++i)
+      if (std::abs(op.green[i + n * j]) > 1e-17)
+        op.support = std::max(op.support, j);
+  for (int j = op.support + 1; j < m; ++j)
+    for (int i = 0; i < n; ++i)
+      op.green[i + n * j] = 0.0;
   // The wall system: unknowns the wall vorticities and psi_b. Row i (divided by c1) is the
   // no-slip wall vorticity above,
   //   w0_i h_i^2 / c1 + (psi_1 - psi_b) - c2/c1 (psi_2 - psi_b) = 2 Omega h_i^2 / c1,
@@ -334,43 +345,48 @@ void OGridFlow::set_pose(const Pose& pose) {
 
 void OGridFlow::solve_wall(const Implicit& op, const Pose& pose) {
   pose_ = pose;
-  const int n = grid_.n(), m = grid_.m();
+  const int n = grid_.n(), m = grid_.m(), L = op.support;
   const double Om = pose.omega;
-  // The particular streamfunction: the particular vorticity, zero on the wall.
+  // The particular streamfunction: the particular vorticity, zero on the wall; only its
+  // lines 1 and 2 are needed here, its spectrum is kept for the sum below.
   for (int i = 0; i < n; ++i)
     psi_[i] = 0.0;
   far_field_streamfunction(pose, t_, psi_);
   for (int k = n; k < n * m; ++k)
     psi_[k] = -grid_.h2(k) * (omega_p_[k] - 2.0 * Om);
-  poisson_.solve(psi_);
+  poisson_.solve_spectrum(psi_.data(), m + 1, spectrum_);
+  poisson_.field_rows(spectrum_, 1, 2, near_wall_.data());
   double flux = 0.0;
   for (int i = 0; i < n; ++i) {
-    wall_rhs_(i) = 2.0 * Om * grid_.h2(i) / wall_c1_ - psi_[i + n] + wall_c2_ * psi_[i + 2 * n];
+    wall_rhs_(i) =
+        2.0 * Om * grid_.h2(i) / wall_c1_ - near_wall_[i] + wall_c2_ * near_wall_[i + n];
     flux += d1_ * omega_p_[i + n] + d2_ * omega_p_[i + 2 * n];
   }
   wall_rhs_(n) = wall_circulation_target(pose) - flux;
   wall_z_ = op.wall_lu.solve(wall_rhs_);
   const Eigen::VectorXd& z = wall_z_;
   psi_b_ = z(n);
-  // The vorticity at the new time (particular part + each wall value's response along its
-  // line) and, from it, the streamfunction.
+  // The vorticity at the new time: the particular part plus each wall value's response along
+  // its line, which lives on lines 0 .. support only; the streamfunction is the particular one
+  // plus that of this near-wall part (and psi_b on the wall), summed as spectra.
+  std::copy(omega_p_.begin(), omega_p_.end(), omega_.begin());
   for (int i = 0; i < n; ++i) {
     omega_[i] = z(i);
     psi_[i] = psi_b_;
   }
-  for (int j = 1; j < m; ++j) {
+  for (int j = 1; j <= L; ++j) {
     const std::size_t row = static_cast<std::size_t>(n) * j;
     for (int i = 0; i < n; ++i) {
       const std::size_t k = row + i;
-      omega_[k] = omega_p_[k] + z(i) * op.green[k];
-      psi_[k] = -grid_.h2(static_cast<int>(k)) * (omega_[k] - 2.0 * Om);
+      const double w = z(i) * op.green[k];
+      omega_[k] += w;
+      psi_[k] = -grid_.h2(static_cast<int>(k)) * w;
     }
   }
-  for (int i = 0; i < n; ++i) {
-    const std::size_t k = static_cast<std::size_t>(n) * m + i;
-    omega_[k] = omega_p_[k];
-  }
-  poisson_.solve(psi_);
+  poisson_.solve_spectrum(psi_.data(), L + 1, correction_);
+  for (std::size_t q = 0; q < spectrum_.size(); ++q)
+    spectrum_[q] += correction_[q];
+  poisson_.field_rows(spectrum_, 0, m + 1, psi_.data());
 }
 
 Forces OGridFlow::forces() const {

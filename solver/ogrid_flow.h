@@ -93,6 +93,7 @@ private:
   // wall-vorticity influence functions G and the LU of the wall system. Built on first use.
   struct Implicit {
     std::vector<double> tri_c, tri_inv, green;
+    int support = 1; // the last line where G is not negligible
     Eigen::PartialPivLU<Eigen::MatrixXd> wall_lu;
   };
   static constexpr int kLevels = 4;
@@ -119,6 +120,8 @@ private:
   std::vector<WallNode> wall_;
   std::array<std::unique_ptr<Implicit>, kLevels> implicit_;
   Eigen::VectorXd wall_rhs_, wall_z_;
+  OGridPoisson::Spectrum spectrum_, correction_;
+  std::vector<double> near_wall_; // lines 1 and 2 of the particular streamfunction
   int level_ = 0;        // substep level of the last step (set_pose solves its wall)
   double dt_prev_ = 0.0; // the last substep's length (variable-step AB2)
   std::vector<char> outflow_; // far-field nodes where the flow leaves

@@ -1,5 +1,6 @@
 #include "ogrid_poisson.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <fftw3.h>
@@ -57,14 +58,68 @@ OGridPoisson::~OGridPoisson() {
   std::lock_guard<std::mutex> lock(planner_lock());
   fftw_destroy_plan(static_cast<fftw_plan>(forward_));
   fftw_destroy_plan(static_cast<fftw_plan>(backward_));
+  for (auto* list : {&forward_rows_, &backward_rows_})
+    for (auto& [rows, p] : *list)
+      fftw_destroy_plan(static_cast<fftw_plan>(p));
   fftw_free(real_);
   fftw_free(spec_);
+}
+
+void* OGridPoisson::plan(bool forward, int rows) {
+  if (rows == m_ + 1)
+    return forward ? forward_ : backward_;
+  auto& list = forward ? forward_rows_ : backward_rows_;
+  for (const auto& [r, p] : list)
+    if (r == rows)
+      return p;
+  std::lock_guard<std::mutex> lock(planner_lock());
+  int len[] = {n_};
+  void* p =
+      forward ? static_cast<void*>(fftw_plan_many_dft_r2c(
+                    1, len, rows, real_, nullptr, 1, n_, reinterpret_cast<fftw_complex*>(spec_),
+                    nullptr, 1, nk_, FFTW_ESTIMATE))
+              : static_cast<void*>(fftw_plan_many_dft_c2r(
+                    1, len, rows, reinterpret_cast<fftw_complex*>(spec_), nullptr, 1, nk_, real_,
+                    nullptr, 1, n_, FFTW_ESTIMATE));
+  list.emplace_back(rows, p);
+  return p;
 }
 
 void OGridPoisson::solve(std::vector<double>& psi) {
   const std::size_t total = static_cast<std::size_t>(n_) * (m_ + 1);
   std::memcpy(real_, psi.data(), total * sizeof(double));
   fftw_execute(static_cast<fftw_plan>(forward_));
+  sweep();
+  fftw_execute(static_cast<fftw_plan>(backward_));
+  const double scale = 1.0 / n_;
+  for (int j = 1; j < m_; ++j) {
+    const std::size_t o = static_cast<std::size_t>(n_) * j;
+    for (int i = 0; i < n_; ++i)
+      psi[o + i] = real_[o + i] * scale;
+  }
+}
+
+void OGridPoisson::solve_spectrum(const double* in, int rows, Spectrum& out) {
+  rows = std::clamp(rows, 1, m_ + 1);
+  std::memcpy(real_, in, static_cast<std::size_t>(n_) * rows * sizeof(double));
+  fftw_execute(static_cast<fftw_plan>(plan(true, rows)));
+  std::fill(spec_ + static_cast<std::size_t>(nk_) * rows, spec_ + static_cast<std::size_t>(nk_) * (m_ + 1),
+            std::complex<double>(0.0, 0.0));
+  sweep();
+  out.assign(spec_, spec_ + static_cast<std::size_t>(nk_) * (m_ + 1));
+}
+
+void OGridPoisson::field_rows(const Spectrum& spectrum, int row0, int count, double* out) {
+  std::copy(spectrum.begin() + static_cast<std::ptrdiff_t>(nk_) * row0,
+            spectrum.begin() + static_cast<std::ptrdiff_t>(nk_) * (row0 + count), spec_);
+  fftw_execute(static_cast<fftw_plan>(plan(false, count)));
+  const double scale = 1.0 / n_;
+  const std::size_t total = static_cast<std::size_t>(n_) * count;
+  for (std::size_t q = 0; q < total; ++q)
+    out[q] = real_[q] * scale;
+}
+
+void OGridPoisson::sweep() {
   // Forward sweep: d_j = (r_j - a_j d_{j-1}) / denom_j with d_0 = psi_0 (the wall's value
   // moves to the right-hand side of line 1, the far field's to that of line M-1).
   std::complex<double>* s = spec_;
@@ -90,13 +145,6 @@ void OGridPoisson::solve(std::vector<double>& psi) {
     const double* cp = cprime_.data() + static_cast<std::size_t>(nk_) * j;
     for (int k = 0; k < nk_; ++k)
       row[k] -= cp[k] * next[k];
-  }
-  fftw_execute(static_cast<fftw_plan>(backward_));
-  const double scale = 1.0 / n_;
-  for (int j = 1; j < m_; ++j) {
-    const std::size_t o = static_cast<std::size_t>(n_) * j;
-    for (int i = 0; i < n_; ++i)
-      psi[o + i] = real_[o + i] * scale;
   }
 }
 

@@ -24,7 +24,17 @@ public:
   // on exit the solution (rows 0 and M unchanged).
   void solve(std::vector<double>& psi);
 
+  // The same solve in two halves, for solutions built from parts by linearity (the wall
+  // solve of ogrid_flow): the spectrum of the solution whose boundary values and right-hand
+  // side are rows 0 .. rows-1 of `in` (the rest zero), and rows [row0, row0 + count) of the
+  // field of a spectrum. A spectrum is (M + 1) x (N/2 + 1) complex, row-major.
+  using Spectrum = std::vector<std::complex<double>>;
+  void solve_spectrum(const double* in, int rows, Spectrum& out);
+  void field_rows(const Spectrum& spectrum, int row0, int count, double* out);
+
 private:
+  void sweep(); // the tridiagonal solves across, on spec_
+  void* plan(bool forward, int rows); // FFTW plan over the first `rows` rows, made once
   const OGrid& g_;
   int n_, m_, nk_;
   std::vector<double> cprime_, inv_denom_; // Thomas factors per (mode, line), mode fastest
@@ -32,6 +42,7 @@ private:
   std::complex<double>* spec_ = nullptr;
   void* forward_ = nullptr;
   void* backward_ = nullptr;
+  std::vector<std::pair<int, void*>> forward_rows_, backward_rows_; // partial-row plans
 };
 
 } // namespace wap
