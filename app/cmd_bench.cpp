@@ -3,7 +3,9 @@
 #include "cli_util.h"
 #include "commands.h"
 #include "flow.h"
+#include "error.h"
 #include "forces.h"
+#include "ogrid_flow.h"
 #include "vorticity_scene.h"
 
 #include <chrono>
@@ -24,7 +26,77 @@ struct BenchOptions {
   std::string pressure = "multigrid";
   double pressure_tolerance = PoissonOptions{}.tolerance;
   bool render = false;
+  std::string solver = "cartesian";
+  int around = 256;
 };
+
+// The body-fitted solver on the same motion: ns per node per step, and the time per step
+// and per simulated time unit.
+int bench_ogrid(const BenchOptions& o) {
+  if (o.threads > 0)
+    omp_set_num_threads(o.threads);
+  OGridSpec spec;
+  spec.around = o.around;
+  OGridFlowParams p;
+  p.nu = 1e-4;
+  const OGrid g(spec);
+  p.dt = ogrid_stable_dt(g, p.nu, 3.0, 0.2);
+  // From rest, as the Cartesian bench (1 - cos profiles).
+  auto pose_at = [](double t) {
+    Pose q;
+    const double w = 2 * M_PI * 0.5, c = std::cos(w * t), s = std::sin(w * t);
+    q.position = {0.0, 0.25 * (1 - c)};
+    q.velocity = {0.0, 0.25 * w * s};
+    q.acceleration = {0.0, 0.25 * w * w * c};
+    q.angle = 0.3 * (1 - c);
+    q.omega = 0.3 * w * s;
+    q.alpha = 0.3 * w * w * c;
+    return q;
+  };
+  const auto t_setup = std::chrono::steady_clock::now();
+  OGridFlow f(spec, p, pose_at(0.0));
+  f.step(pose_at(p.dt)); // builds the implicit operators
+  const double setup =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t_setup).count();
+  for (int k = 0; k < o.warmup; ++k)
+    f.step(pose_at(f.time() + p.dt));
+  double best = 1e300;
+  for (int m = 0; m < o.samples; ++m) {
+    const auto t0 = std::chrono::steady_clock::now();
+    for (int k = 0; k < o.steps; ++k) {
+      f.step(pose_at(f.time() + p.dt));
+      (void)f.forces();
+    }
+    best = std::min(best,
+                    std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+  }
+  const double per_step = best / o.steps;
+  const double ns = 1e9 * per_step / g.nodes();
+  const int threads = omp_get_max_threads();
+  if (o.json) {
+    std::cout << nlohmann::json{{"solver", "ogrid"},
+                                {"around", g.n()},
+                                {"lines", g.m() + 1},
+                                {"cells", g.nodes()},
+                                {"dt", p.dt},
+                                {"steps", o.steps},
+                                {"samples", o.samples},
+                                {"threads", threads},
+                                {"ns_per_cell_step", ns},
+                                {"seconds_per_step", per_step},
+                                {"seconds_per_time_unit", per_step / p.dt},
+                                {"setup_s", setup}}
+                     .dump(2)
+              << "\n";
+  } else {
+    std::cout << "O-grid " << g.n() << " x " << g.m() + 1 << " = " << g.nodes() << " nodes, dt "
+              << num(p.dt, 3) << ", " << threads << " thread(s), " << o.steps << " steps x "
+              << o.samples << " samples\n  " << num(ns, 4) << " ns per node per step, "
+              << num(1e3 * per_step, 4) << " ms per step, " << num(per_step / p.dt, 4)
+              << " s per time unit (set-up " << num(setup, 3) << " s)\n";
+  }
+  return 0;
+}
 
 // Frames per second of the vorticity renderer at 1280 x 720 on a field of about `cells`
 // cells (a Lamb-Oseen vortex street and a foil), reading excluded.
@@ -106,6 +178,12 @@ Action add_bench(CLI::App& app) {
                   "Multigrid tolerance on the divergence left, relative to the largest removed")
       ->check(CLI::Range(1e-14, 1e-2))
       ->capture_default_str();
+  cmd->add_option("--solver", o->solver, "cartesian (immersed boundary) or ogrid (body-fitted)")
+      ->check(CLI::IsMember({"cartesian", "ogrid"}))
+      ->capture_default_str();
+  cmd->add_option("--around", o->around, "ogrid: cells round the foil (even)")
+      ->check(CLI::Range(16, 8192))
+      ->capture_default_str();
   cmd->add_flag("--render", o->render,
                 "Time the vorticity renderer (frames/s) instead of the solver");
   cmd->add_flag("--json", o->json,
@@ -113,6 +191,11 @@ Action add_bench(CLI::App& app) {
   return [o]() {
     if (o->render)
       return bench_render(*o);
+    if (o->solver == "ogrid") {
+      if (o->around % 2 != 0)
+        throw InputError("--around must be even");
+      return bench_ogrid(*o);
+    }
     if (o->threads > 0)
       omp_set_num_threads(o->threads);
     const int threads = omp_get_max_threads();
