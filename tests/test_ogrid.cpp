@@ -2,7 +2,9 @@
 // bit-exact restarts, and a coarse version of the prescribed heaving and pitching foil against
 // the OpenFOAM reference (cases/validation/reference).
 #include "foil_flow.h"
+#include "case_config.h"
 #include "history_compare.h"
+#include "run.h"
 #include "ogrid_flow.h"
 
 #include <cmath>
@@ -11,6 +13,7 @@
 #include <gtest/gtest.h>
 #include <numbers>
 #include <random>
+#include <unistd.h>
 
 using namespace wap;
 
@@ -240,4 +243,40 @@ TEST(OGridFlow, SnapshotSamplesTheLabFrameFlow) {
   for (float w : s.vorticity)
     ASSERT_TRUE(std::isfinite(w));
   EXPECT_EQ(s.outline.size(), 256u);
+}
+
+// The shipped replay case as a generic run (motion table, run.cpp's O-grid path, wap
+// compare's reading), coarsened to 96 cells round, against the OpenFOAM replay over the
+// first, gentle heave (t in [1, 3.5]; the strong motions after t = 4 need 256 cells round and
+// more, docs/validation.md).
+TEST(OGridFlow, CoarseReplayOfThePassiveRunFollowsTheReference) {
+  const std::string dir = std::string(WAP_SOURCE_DIR) + "/cases/validation/";
+  CaseConfig c = load_case(dir + "replay_ss2_r1_f5.toml");
+  ASSERT_TRUE(c.flow);
+  EXPECT_EQ(c.flow->solver, "ogrid");
+  c.flow->ogrid.around = 96;
+  c.flow->ogrid.wall_spacing = 5e-3;
+  c.flow->ogrid.growth = 1.08;
+  c.flow->ogrid.far_field = 10.0;
+  c.flow->t_end = 3.5;
+  const std::filesystem::path out =
+      std::filesystem::temp_directory_path() / ("wap_replay_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(out);
+  ASSERT_EQ(run_prescribed(c, out, {}), 0);
+  const History run = read_history((out / "timeseries.csv").string());
+  const History ref = read_history(dir + "reference/replay_ss2_r1_f5_openfoam_g1.csv");
+  const HistoryComparison cmp = compare_histories(run, ref, 1.0, 3.5);
+  ASSERT_EQ(cmp.quantities.size(), 3u);
+  for (const QuantityComparison& q : cmp.quantities) {
+    std::printf("%s: mean %.4f (ref %.4f), rms %.4f (ref %.4f), corr %.3f, rel.rms %.3f\n",
+                q.name.c_str(), q.mean, q.mean_ref, q.rms, q.rms_ref, q.correlation,
+                q.rel_rms_diff);
+    SCOPED_TRACE(q.name);
+    // A check of the pipeline (a sign, a frame or a time shift breaks the correlation), not
+    // of the accuracy: on this grid the O-grid's rms is 9 / 15 / 34 % above the reference's
+    // for C_T / C_L / C_M (docs/validation.md has the grid study).
+    EXPECT_GT(q.correlation, 0.95);
+    EXPECT_LT(std::abs(q.rms / q.rms_ref - 1.0), 0.5);
+  }
+  std::filesystem::remove_all(out);
 }
