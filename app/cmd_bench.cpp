@@ -30,6 +30,21 @@ struct BenchOptions {
   int around = 256;
 };
 
+// The benches' motion: the foil starts from rest (1 - cos profiles): an impulsive start at
+// incidence puts a singular flow round the sharp trailing edge that fine Cartesian grids do
+// not survive, and that no WAP run (which ramps its heave) sees.
+Pose bench_pose(double t) {
+  Pose q;
+  const double w = 2 * M_PI * 0.5, c = std::cos(w * t), s = std::sin(w * t);
+  q.position = {0.0, 0.25 * (1 - c)};
+  q.velocity = {0.0, 0.25 * w * s};
+  q.acceleration = {0.0, 0.25 * w * w * c};
+  q.angle = 0.3 * (1 - c);
+  q.omega = 0.3 * w * s;
+  q.alpha = 0.3 * w * w * c;
+  return q;
+}
+
 // The body-fitted solver on the same motion: ns per node per step, and the time per step
 // and per simulated time unit.
 int bench_ogrid(const BenchOptions& o) {
@@ -41,18 +56,7 @@ int bench_ogrid(const BenchOptions& o) {
   p.nu = 1e-4;
   const OGrid g(spec);
   p.dt = ogrid_stable_dt(g, p.nu, 3.0, 0.2);
-  // From rest, as the Cartesian bench (1 - cos profiles).
-  auto pose_at = [](double t) {
-    Pose q;
-    const double w = 2 * M_PI * 0.5, c = std::cos(w * t), s = std::sin(w * t);
-    q.position = {0.0, 0.25 * (1 - c)};
-    q.velocity = {0.0, 0.25 * w * s};
-    q.acceleration = {0.0, 0.25 * w * w * c};
-    q.angle = 0.3 * (1 - c);
-    q.omega = 0.3 * w * s;
-    q.alpha = 0.3 * w * w * c;
-    return q;
-  };
+  const auto pose_at = bench_pose;
   const auto t_setup = std::chrono::steady_clock::now();
   OGridFlow f(spec, p, pose_at(0.0));
   f.step(pose_at(p.dt)); // builds the implicit operators
@@ -215,20 +219,7 @@ Action add_bench(CLI::App& app) {
     auto foil = make_ellipse(0.5, 0.04, {0.4, 0.0});
     FlowSolver s(g, p, foil.get());
     const SurfaceForces forces(*foil, g, p.nu);
-    // The foil starts from rest (1 - cos profiles): an impulsive start at incidence puts a
-    // singular flow round the sharp trailing edge that fine grids do not survive, and that no
-    // WAP run (which ramps its heave) sees.
-    auto pose_at = [](double t) {
-      Pose q;
-      const double w = 2 * M_PI * 0.5, c = std::cos(w * t), s = std::sin(w * t);
-      q.position = {0.0, 0.25 * (1 - c)};
-      q.velocity = {0.0, 0.25 * w * s};
-      q.acceleration = {0.0, 0.25 * w * w * c};
-      q.angle = 0.3 * (1 - c);
-      q.omega = 0.3 * w * s;
-      q.alpha = 0.3 * w * w * c;
-      return q;
-    };
+    const auto pose_at = bench_pose;
     auto advance = [&] {
       const Pose q = pose_at(s.time() + p.dt);
       s.step(q);

@@ -153,19 +153,20 @@ WapSetup make_wap_setup(const WaveConfig& waves, const WapConfig& w) {
   f.pressure_tolerance = w.pressure_tolerance;
   f.ib_corrections = w.ib_corrections;
   f.solver = w.solver;
+  f.shape = "ellipse";
+  f.chord = 1.0;
+  f.thickness = w.thickness;
+  f.pivot = w.pivot;
+  f.t_end = s.t_end;
+  // Fixed step: free stream + peak heave speed + a trailing-edge pitch speed of 1.
+  f.u_max = 1.0 + s.hdot_max + 1.0;
+  f.cfl = w.cfl;
+  f.max_cfl = 1.0;
   if (w.solver == "ogrid") {
     const PresetOGrid po = preset_ogrid(w.preset);
     f.ogrid.around = w.around > 0 ? w.around : po.around;
     f.ogrid.wall_spacing = w.wall_spacing > 0 ? w.wall_spacing : po.wall_spacing;
     f.ogrid.far_field = 20.0;
-    f.shape = "ellipse";
-    f.chord = 1.0;
-    f.thickness = w.thickness;
-    f.pivot = w.pivot;
-    f.t_end = s.t_end;
-    f.u_max = 1.0 + s.hdot_max + 1.0;
-    f.cfl = w.cfl;
-    f.max_cfl = 1.0;
     return s; // the Cartesian domain and box below do not apply
   }
   // The paper's domain: 10 C x 13 C, leading edge 4.5 C from the inlet; pivot at x = 0.
@@ -186,15 +187,6 @@ WapSetup make_wap_setup(const WaveConfig& waves, const WapConfig& w) {
   const double half_box = heave_frame ? w.heave_box : s.h_max + 0.6;
   f.box_y_min = -half_box;
   f.box_y_max = half_box;
-  f.shape = "ellipse";
-  f.chord = 1.0;
-  f.thickness = w.thickness;
-  f.pivot = w.pivot;
-  f.t_end = s.t_end;
-  // Fixed step: free stream + peak heave speed + a trailing-edge pitch speed of 1.
-  f.u_max = 1.0 + s.hdot_max + 1.0;
-  f.cfl = w.cfl;
-  f.max_cfl = 1.0;
 
   const double cells = ((f.box_x_max - f.box_x_min) / f.dx) * ((f.box_y_max - f.box_y_min) / f.dx);
   if (cells > 5e7)
