@@ -83,6 +83,10 @@ StudyConfig parse_study(std::string_view text, const std::string& origin) {
   w.preset = study.text("preset", w.preset, {"coarse", "medium", "paper"});
   w.re = study.number("re", w.re, {1.0, 1e7});
   w.dx = study.number("dx", w.dx, {0.0, 0.5});
+  w.solver = study.text("solver", w.solver, {"cartesian", "ogrid"});
+  w.around = static_cast<int>(study.integer("around", w.around, 0, 8192));
+  if (w.around % 2 != 0)
+    throw InputError(study.where("around") + " must be even (a real FFT round the foil)");
   w.transient_periods = study.number("transient_periods", w.transient_periods, {0.0, 1000.0});
   w.averaging_periods =
       static_cast<int>(study.integer("averaging_periods", w.averaging_periods, 1, 1000));
