@@ -445,6 +445,9 @@ int run_wap(const CaseConfig& c, const fs::path& out, const RunControl& control)
                    {"unconverged_steps", r.unconverged}};
   if (r.unconverged > 0)
     warnings.push_back("coupling not converged in " + std::to_string(r.unconverged) + " steps");
+  if (body_fitted && w.frame == "heave")
+    warnings.push_back("simulation.frame = 'heave' does not apply to the O-grid (it moves with "
+                       "the foil); the run is the same as an inertial one");
   m["warnings"] = warnings;
   m["pressure"] = {{"solver", s.flow.pressure_solver}, {"tolerance", s.flow.pressure_tolerance}};
   m["performance"] = {
