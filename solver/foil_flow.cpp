@@ -31,7 +31,6 @@ public:
   double time() const override { return flow_.time(); }
   long long steps() const override { return flow_.steps(); }
   long long cells() const override { return flow_.grid().cells(); }
-  double dt() const override { return flow_.params().dt; }
   FieldSnapshot snapshot(const Shape* shape, const Pose& pose,
                          const CropBox& crop) const override {
     return take_snapshot(flow_, shape, pose, crop);
@@ -59,7 +58,6 @@ public:
   double time() const override { return flow_.time(); }
   long long steps() const override { return flow_.steps(); }
   long long cells() const override { return flow_.grid().nodes(); }
-  double dt() const override { return flow_.params().dt; }
   FieldSnapshot snapshot(const Shape* shape, const Pose& pose,
                          const CropBox& crop) const override {
     return ogrid_snapshot(flow_, shape, pose, crop, sample_dx_);

@@ -30,7 +30,6 @@ public:
   virtual double time() const = 0;
   virtual long long steps() const = 0;
   virtual long long cells() const = 0;
-  virtual double dt() const = 0;
   // The fields in the crop box on a rectilinear grid (the Cartesian grid itself, or a uniform
   // grid of spacing `sample_dx` sampled from the O-grid).
   virtual FieldSnapshot snapshot(const Shape* shape, const Pose& pose,

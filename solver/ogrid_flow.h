@@ -13,14 +13,15 @@
 //   far field (c cosh xi = far_field): psi of the relative free stream
 //     W_x Y - W_y X + Omega (X^2 + Y^2) / 2, W = R^T (U_inf - V_pivot); omega = 0 where the
 //     flow enters, d(omega)/dxi = 0 where it leaves;
-//   wall: psi = psi_b(t), d(psi)/dxi = 0 (no slip). The wall vorticity follows from psi
-//     (Thom's formula). psi_b is set by the pressure
-//     being single-valued round the body: the tangential momentum balance at the wall,
-//     dp/ds = -a_wall . s + nu d(omega)/dn, integrated round the wall must vanish.
+//   wall: psi = psi_b(t), d(psi)/dxi = 0 (no slip). The wall vorticity follows from psi (the
+//     zero-slope cubic through two lines, second order; Thom's formula only for the
+//     impulsive start). psi_b is set by the pressure being single-valued round the body: the
+//     tangential momentum balance at the wall, dp/ds = -a_wall . s + nu d(omega)/dn,
+//     integrated round the wall must vanish.
 // Time: Adams-Bashforth 2 for advection (third-order upwind in both index directions) and
 // the diffusion along the wall; the diffusion across (the stiff direction, cells of 1e-4 C at
 // the nose) Crank-Nicolson, with the wall vorticity at the new time solved together with it
-// by an influence matrix (no-slip by Thom's formula at every wall node, and psi_b): one
+// by an influence matrix (the no-slip wall vorticity at every wall node, and psi_b): one
 // dense (N+1)^2 LU per run, a back-solve and two streamfunction solves per step. (With the
 // previous step's wall vorticity instead, CN diverged once nu dt / dn^2 > ~1 at the nose.)
 // Forces: surface integral of the wall pressure (from the balance above) and the shear

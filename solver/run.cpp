@@ -68,12 +68,15 @@ int run_prescribed(const CaseConfig& c, const std::filesystem::path& out,
   params.convection = fc.convection == "quick" ? Convection::quick : Convection::central;
   const double u_scale = fc.u_max > 0 ? fc.u_max : 1.5 * std::max(std::hypot(U.x, U.y), 1.0);
   const OGridSpec ospec = make_ogrid_spec(fc);
+  std::optional<OGrid> og; // the O-grid's geometry, for the step and the log
+  if (body_fitted)
+    og.emplace(ospec);
   OGridFlowParams op;
   op.nu = params.nu;
   op.freestream = params.freestream;
   op.max_cfl = fc.max_cfl;
   if (body_fitted)
-    op.dt = fc.dt > 0 ? fc.dt : ogrid_stable_dt(OGrid(ospec), op.nu, u_scale, fc.cfl);
+    op.dt = fc.dt > 0 ? fc.dt : ogrid_stable_dt(*og, op.nu, u_scale, fc.cfl);
   params.dt = body_fitted ? op.dt : fc.dt > 0 ? fc.dt : stable_dt(grid, params.nu, u_scale, fc.cfl);
   params.max_cfl = fc.max_cfl;
   params.poisson = poisson_options(fc);
@@ -84,9 +87,6 @@ int run_prescribed(const CaseConfig& c, const std::filesystem::path& out,
                            : (std::hypot(U.x, U.y) > 0 ? std::hypot(U.x, U.y) : 1.0);
   const double q = 0.5 * U_ref * U_ref * fc.reference_length;
   std::ofstream log(out / "log.txt");
-  std::optional<OGrid> og;
-  if (body_fitted)
-    og.emplace(ospec);
   log << "case " << c.name << ": ";
   if (body_fitted)
     log << "body-fitted O-grid " << og->n() << " x " << og->m() + 1 << " = " << og->nodes()

@@ -14,6 +14,7 @@
 #include <cstring>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <sstream>
 
 namespace wap {
@@ -147,10 +148,12 @@ int run_wap(const CaseConfig& c, const fs::path& out, const RunControl& control)
     fp.freestream = [](double) { return Vec2{1.0, 0.0}; };
   fp.convection = s.flow.convection == "quick" ? Convection::quick : Convection::central;
   const OGridSpec ospec = make_ogrid_spec(s.flow);
+  std::optional<OGrid> og; // the O-grid's geometry, for the step and the log
   OGridFlowParams op;
   if (body_fitted) {
+    og.emplace(ospec);
     op.nu = fp.nu;
-    op.dt = ogrid_stable_dt(OGrid(ospec), op.nu, s.flow.u_max, w.cfl);
+    op.dt = ogrid_stable_dt(*og, op.nu, s.flow.u_max, w.cfl);
     op.max_cfl = s.flow.max_cfl;
   } else {
     fp.dt = stable_dt(grid, fp.nu, s.flow.u_max, w.cfl);
@@ -217,8 +220,7 @@ int run_wap(const CaseConfig& c, const fs::path& out, const RunControl& control)
   const long long fluid_steps_at_start = r.iterations; // for this session's pressure count
   log << "case " << c.name << ": preset " << w.preset << ", ";
   if (body_fitted) {
-    const OGrid og(ospec);
-    log << "body-fitted O-grid " << og.n() << " x " << og.m() + 1 << " = " << og.nodes()
+    log << "body-fitted O-grid " << og->n() << " x " << og->m() + 1 << " = " << og->nodes()
         << " nodes, wall spacing " << ospec.wall_spacing << " (xi), far field " << ospec.far_field;
   } else {
     log << "grid " << grid.nx() << " x " << grid.ny() << " = " << grid.cells() << " cells, dx "
@@ -427,9 +429,8 @@ int run_wap(const CaseConfig& c, const fs::path& out, const RunControl& control)
   m["solver"] = s.flow.solver;
   m["cells"] = flow.cells();
   if (body_fitted) {
-    const OGrid og(ospec);
-    m["nx"] = og.n(); // round the foil
-    m["ny"] = og.m() + 1; // across
+    m["nx"] = og->n();     // round the foil
+    m["ny"] = og->m() + 1; // across
     m["dx"] = ospec.wall_spacing;
   } else {
     m["nx"] = grid.nx();

@@ -41,6 +41,14 @@ Pose heave_pitch(double t) {
   q.alpha = -th * w * w * std::sin(w * t + ph);
   return q;
 }
+
+// The measured agreement, in the test log (docs/validation.md quotes these).
+void print_comparison(const QuantityComparison& q) {
+  std::printf("%s: mean %.4f (ref %.4f), rms %.4f (ref %.4f), amplitude %.4f (ref %.4f), "
+              "corr %.3f, rel.rms %.3f\n",
+              q.name.c_str(), q.mean, q.mean_ref, q.rms, q.rms_ref, q.amplitude, q.amplitude_ref,
+              q.correlation, q.rel_rms_diff);
+}
 } // namespace
 
 TEST(OGrid, GeometryPutsTheWallOnTheEllipse) {
@@ -201,9 +209,7 @@ TEST(OGridFlow, CoarseHeavingPitchingFoilFollowsTheReference) {
   const HistoryComparison c = compare_histories(run, ref, 5.0, 10.0);
   ASSERT_EQ(c.quantities.size(), 3u);
   for (const QuantityComparison& q : c.quantities) {
-    std::printf("%s: mean %.4f (ref %.4f), amplitude %.4f (ref %.4f), corr %.3f, rel.rms %.3f\n",
-                q.name.c_str(), q.mean, q.mean_ref, q.amplitude, q.amplitude_ref, q.correlation,
-                q.rel_rms_diff);
+    print_comparison(q);
     SCOPED_TRACE(q.name);
     EXPECT_GT(q.correlation, 0.93);
     EXPECT_LT(std::abs(q.amplitude_error()), 0.15);
@@ -268,9 +274,7 @@ TEST(OGridFlow, CoarseReplayOfThePassiveRunFollowsTheReference) {
   const HistoryComparison cmp = compare_histories(run, ref, 1.0, 3.5);
   ASSERT_EQ(cmp.quantities.size(), 3u);
   for (const QuantityComparison& q : cmp.quantities) {
-    std::printf("%s: mean %.4f (ref %.4f), rms %.4f (ref %.4f), corr %.3f, rel.rms %.3f\n",
-                q.name.c_str(), q.mean, q.mean_ref, q.rms, q.rms_ref, q.correlation,
-                q.rel_rms_diff);
+    print_comparison(q);
     SCOPED_TRACE(q.name);
     // A check of the pipeline (a sign, a frame or a time shift breaks the correlation), not
     // of the accuracy: on this grid the O-grid's rms is 9 / 15 / 34 % above the reference's
