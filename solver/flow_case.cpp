@@ -98,7 +98,7 @@ FlowCase read_flow_case(TableReader& root) {
   }
   if (c.solver == "ogrid" && c.shape != "ellipse")
     throw InputError(root.where("flow") + ".solver = 'ogrid' needs body.shape = 'ellipse' (the "
-                     "O-grid is built in the ellipse's elliptic coordinates)");
+                                          "O-grid is built in the ellipse's elliptic coordinates)");
   {
     TableReader o = root.section("ogrid");
     OGridSpec& g = c.ogrid;
@@ -109,6 +109,13 @@ FlowCase read_flow_case(TableReader& root) {
     g.growth = o.number("growth", g.growth, {1.0, 1.5});
     g.aspect = o.number("aspect", g.aspect, {0.25, 5.0});
     g.far_field = o.number("far_field", g.far_field, {2.0, 1000.0});
+    g.outer_from = o.number("outer_from", g.outer_from, {0.01, 1000.0});
+    g.outer_growth = o.number("outer_growth", g.outer_growth, {1.0, 1.5});
+    c.ogrid_advection_order =
+        o.text("advection", c.ogrid_advection_order == 2 ? "upwind2" : "upwind3",
+               {"upwind3", "upwind2"}) == "upwind2"
+            ? 2
+            : 3;
     c.ogrid_sample_dx = o.number("sample_dx", c.ogrid_sample_dx, {1e-4, 1.0});
     o.finish();
     if (c.solver == "ogrid") {
@@ -116,6 +123,8 @@ FlowCase read_flow_case(TableReader& root) {
         throw InputError(root.where("body") + ".thickness must be < body.chord for the O-grid");
       if (!(g.far_field > c.chord))
         throw InputError(o.where("far_field") + " must exceed the chord");
+      if (!(g.outer_from > 0.5 * c.chord))
+        throw InputError(o.where("outer_from") + " must exceed half the chord");
     }
   }
   {
@@ -207,12 +216,16 @@ void write_flow_case(const FlowCase& c, toml::table& root) {
                                             {"ib_corrections", c.ib_corrections},
                                             {"solver", c.solver}});
   if (c.solver == "ogrid")
-    root.insert_or_assign("ogrid", toml::table{{"around", c.ogrid.around},
-                                               {"wall_spacing", c.ogrid.wall_spacing},
-                                               {"growth", c.ogrid.growth},
-                                               {"aspect", c.ogrid.aspect},
-                                               {"far_field", c.ogrid.far_field},
-                                               {"sample_dx", c.ogrid_sample_dx}});
+    root.insert_or_assign(
+        "ogrid", toml::table{{"around", c.ogrid.around},
+                             {"wall_spacing", c.ogrid.wall_spacing},
+                             {"growth", c.ogrid.growth},
+                             {"aspect", c.ogrid.aspect},
+                             {"far_field", c.ogrid.far_field},
+                             {"outer_from", c.ogrid.outer_from},
+                             {"outer_growth", c.ogrid.outer_growth},
+                             {"advection", c.ogrid_advection_order == 2 ? "upwind2" : "upwind3"},
+                             {"sample_dx", c.ogrid_sample_dx}});
   root.insert_or_assign("domain", toml::table{{"x_min", c.x_min},
                                               {"x_max", c.x_max},
                                               {"y_min", c.y_min},

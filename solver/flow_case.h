@@ -37,6 +37,7 @@ struct FlowCase {
   std::string solver = "cartesian";
   // [ogrid]
   OGridSpec ogrid;
+  int ogrid_advection_order = 3; // [ogrid] advection = "upwind3" | "upwind2"
   double ogrid_sample_dx = 0.01; // spacing of the field snapshots sampled from the O-grid
   // [domain]
   double x_min = -10, x_max = 20, y_min = -10, y_max = 10;

@@ -18,6 +18,10 @@ OGrid::OGrid(const OGridSpec& s) : spec_(s) {
     throw std::invalid_argument("O-grid: growth must be in [1, 1.5]");
   if (!(s.aspect > 0.2 && s.aspect <= 5))
     throw std::invalid_argument("O-grid: aspect must be in (0.2, 5]");
+  if (!(s.outer_growth >= 1.0 && s.outer_growth <= 1.5))
+    throw std::invalid_argument("O-grid: outer_growth must be in [1, 1.5]");
+  if (!(s.outer_from > s.a))
+    throw std::invalid_argument("O-grid: outer_from must exceed the semi-major axis");
   if (!(s.far_field > 2 * s.a && s.far_field <= 1000))
     throw std::invalid_argument("O-grid: far_field must be in (2a, 1000]");
   n_ = s.around;
@@ -26,11 +30,12 @@ OGrid::OGrid(const OGridSpec& s) : spec_(s) {
   const double xi0 = std::atanh(s.b / s.a);
   const double xi_end = std::acosh(s.far_field / c_);
   const double cap = s.aspect * d_eta_;
+  const double xi_outer = std::acosh(std::max(s.outer_from / c_, 1.0));
   xi_.push_back(xi0);
   double d = std::min(s.wall_spacing, cap);
   while (xi_.back() + d < xi_end) {
     xi_.push_back(xi_.back() + d);
-    d = std::min(d * s.growth, cap);
+    d = xi_.back() < xi_outer ? std::min(d * s.growth, cap) : std::max(d, cap) * s.outer_growth;
   }
   // The last line on the far field: stretch the last interval rather than add a sliver.
   if (xi_end - xi_.back() < 0.5 * d && xi_.size() > 2)
@@ -59,8 +64,7 @@ OGrid::OGrid(const OGridSpec& s) : spec_(s) {
       const int k = i + n_ * j;
       const double sh = std::sinh(xi_[j]), se = std::sin(eta);
       h2_[k] = c_ * c_ * (sh * sh + se * se);
-      pos_[k] = {s.centre.x + c_ * std::cosh(xi_[j]) * std::cos(eta),
-                 s.centre.y + c_ * sh * se};
+      pos_[k] = {s.centre.x + c_ * std::cosh(xi_[j]) * std::cos(eta), s.centre.y + c_ * sh * se};
     }
 }
 

@@ -10,7 +10,11 @@
 // the far field). Across, the spacing grows geometrically from `wall_spacing` (in xi, so the
 // first cell is b * wall_spacing at the nose and a * wall_spacing at mid-chord) by `growth`
 // per cell up to `aspect` * d_eta, and stays there (the physical cells then grow as e^xi,
-// with aspect ratio `aspect`) out to the far field, where c cosh xi_M = far_field.
+// with aspect ratio `aspect`) out to `outer_from` (the semi-major axis c cosh xi of the line,
+// from the ellipse's centre), then grows again by `outer_growth` per cell to the far field,
+// where c cosh xi_M = far_field. The forces depend on the flow near the foil and in the near
+// wake; beyond about a chord from it the cells need not stay square (outer_growth = 1 keeps
+// them square all the way).
 // Index k = i + N j (eta fastest). Coordinates are body-frame, origin at the pivot.
 #include "body.h"
 
@@ -26,14 +30,16 @@ struct OGridSpec {
   double wall_spacing = 1e-3;
   double growth = 1.03;
   double aspect = 1.0;
+  double outer_from = 1.2;   // chords from the centre; beyond it the spacing across grows again
+  double outer_growth = 1.0; // per cell beyond outer_from (1: square cells to the far field)
 };
 
 class OGrid {
 public:
   explicit OGrid(const OGridSpec& spec); // throws std::invalid_argument on a bad spec
 
-  int n() const { return n_; }          // around
-  int m() const { return m_; }          // index of the far-field line (M + 1 lines)
+  int n() const { return n_; } // around
+  int m() const { return m_; } // index of the far-field line (M + 1 lines)
   int nodes() const { return n_ * (m_ + 1); }
   double d_eta() const { return d_eta_; }
   double focal() const { return c_; }

@@ -2,9 +2,9 @@
 
 #include <Eigen/Dense>
 #include <algorithm>
-#include <memory>
 #include <cmath>
 #include <complex>
+#include <memory>
 #include <numbers>
 #include <stdexcept>
 #include <string>
@@ -20,10 +20,18 @@ Vec2 unrotate(double angle, Vec2 v) {
   return rotate(-angle, v);
 }
 // d(omega)/d(index) by third-order upwinding (uniform index spacing).
-inline double upwind3(double speed, double m2, double m1, double c, double p1, double p2) {
-  return speed > 0 ? (m2 - 6.0 * m1 + 3.0 * c + 2.0 * p1) / 6.0
-                   : (-2.0 * m1 - 3.0 * c + 6.0 * p1 - p2) / 6.0;
-}
+struct Upwind3 {
+  double operator()(double speed, double m2, double m1, double c, double p1, double p2) const {
+    return speed > 0 ? (m2 - 6.0 * m1 + 3.0 * c + 2.0 * p1) / 6.0
+                     : (-2.0 * m1 - 3.0 * c + 6.0 * p1 - p2) / 6.0;
+  }
+};
+// The same by second-order upwinding.
+struct Upwind2 {
+  double operator()(double speed, double m2, double m1, double c, double p1, double p2) const {
+    return speed > 0 ? 0.5 * (3.0 * c - 4.0 * m1 + m2) : 0.5 * (-3.0 * c + 4.0 * p1 - p2);
+  }
+};
 } // namespace
 
 double ogrid_stable_dt(const OGrid& g, double nu, double u_max, double cfl) {
@@ -44,6 +52,8 @@ OGridFlow::OGridFlow(const OGridSpec& spec, OGridFlowParams params, const Pose& 
     : grid_(spec), params_(std::move(params)), poisson_(grid_) {
   if (!(params_.nu > 0) || !(params_.dt > 0))
     throw std::invalid_argument("O-grid flow: nu and dt must be positive");
+  if (params_.advection_order != 2 && params_.advection_order != 3)
+    throw std::invalid_argument("O-grid flow: advection_order must be 2 or 3");
   const int nodes = grid_.nodes(), n = grid_.n();
   omega_.assign(nodes, 0.0);
   omega_p_.assign(nodes, 0.0);
@@ -163,7 +173,8 @@ double OGridFlow::wall_acceleration_t(int i, const Pose& pose, Vec2 ap) const {
   return dot(a, wall_[i].tangent);
 }
 
-void OGridFlow::far_field_streamfunction(const Pose& pose, double t, std::vector<double>& psi) const {
+void OGridFlow::far_field_streamfunction(const Pose& pose, double t,
+                                         std::vector<double>& psi) const {
   const int n = grid_.n(), m = grid_.m();
   const double Om = pose.omega;
   const Vec2 W = unrotate(pose.angle, params_.freestream(t) - pose.velocity);
@@ -210,36 +221,40 @@ void OGridFlow::start_impulsively(const Pose& pose) {
 double OGridFlow::rhs(std::vector<double>& r) const {
   const int n = grid_.n(), m = grid_.m();
   const double de = grid_.d_eta(), ide2 = 1.0 / (de * de), nu = params_.nu;
-  double cfl = 0.0;
+  // One loop per scheme (a functor type each, so the stencil is inlined).
+  auto sweep = [&](auto upwind) {
+    double cfl = 0.0;
 #pragma omp parallel for reduction(max : cfl) schedule(static)
-  for (int j = 1; j < m; ++j) {
-    const double inv_dxi = 1.0 / grid_.dxi_dj(j);
-    const double* w = omega_.data() + static_cast<std::size_t>(n) * j;
-    const double* p = psi_.data() + static_cast<std::size_t>(n) * j;
-    for (int i = 0; i < n; ++i) {
-      const int ip = i + 1 == n ? 0 : i + 1, im = i == 0 ? n - 1 : i - 1;
-      const int ip2 = ip + 1 == n ? 0 : ip + 1, im2 = im == 0 ? n - 1 : im - 1;
-      const int k = i + n * j;
-      const double ih2 = inv_h2_[k];
-      const double psi_eta = (p[ip] - p[im]) / (2.0 * de);
-      const double psi_j = 0.5 * (p[i + n] - p[i - n]);
-      const double Uz = psi_eta * ih2 * inv_dxi; // d(index j)/dt
-      const double Ue = -psi_j * ih2 * inv_dxi;  // d(eta)/dt
-      double dz;
-      if (j == 1 && Uz > 0)
-        dz = 0.5 * (w[i + n] - w[i - n]);
-      else if (j == m - 1 && Uz < 0)
-        dz = w[i + n] - w[i];
-      else
-        dz = upwind3(Uz, j >= 2 ? w[i - 2 * n] : 0.0, w[i - n], w[i], w[i + n],
-                     j <= m - 2 ? w[i + 2 * n] : 0.0);
-      const double de_w = upwind3(Ue, w[im2], w[im], w[i], w[ip], w[ip2]) / de;
-      const double along = (w[ip] - 2.0 * w[i] + w[im]) * ide2;
-      r[k] = -(Uz * dz + Ue * de_w) + nu * ih2 * along;
-      cfl = std::max(cfl, std::abs(Uz) + std::abs(Ue) / de);
+    for (int j = 1; j < m; ++j) {
+      const double inv_dxi = 1.0 / grid_.dxi_dj(j);
+      const double* w = omega_.data() + static_cast<std::size_t>(n) * j;
+      const double* p = psi_.data() + static_cast<std::size_t>(n) * j;
+      for (int i = 0; i < n; ++i) {
+        const int ip = i + 1 == n ? 0 : i + 1, im = i == 0 ? n - 1 : i - 1;
+        const int ip2 = ip + 1 == n ? 0 : ip + 1, im2 = im == 0 ? n - 1 : im - 1;
+        const int k = i + n * j;
+        const double ih2 = inv_h2_[k];
+        const double psi_eta = (p[ip] - p[im]) / (2.0 * de);
+        const double psi_j = 0.5 * (p[i + n] - p[i - n]);
+        const double Uz = psi_eta * ih2 * inv_dxi; // d(index j)/dt
+        const double Ue = -psi_j * ih2 * inv_dxi;  // d(eta)/dt
+        double dz;
+        if (j == 1 && Uz > 0)
+          dz = 0.5 * (w[i + n] - w[i - n]);
+        else if (j == m - 1 && Uz < 0)
+          dz = w[i + n] - w[i];
+        else
+          dz = upwind(Uz, j >= 2 ? w[i - 2 * n] : 0.0, w[i - n], w[i], w[i + n],
+                      j <= m - 2 ? w[i + 2 * n] : 0.0);
+        const double de_w = upwind(Ue, w[im2], w[im], w[i], w[ip], w[ip2]) / de;
+        const double along = (w[ip] - 2.0 * w[i] + w[im]) * ide2;
+        r[k] = -(Uz * dz + Ue * de_w) + nu * ih2 * along;
+        cfl = std::max(cfl, std::abs(Uz) + std::abs(Ue) / de);
+      }
     }
-  }
-  return cfl;
+    return cfl;
+  };
+  return params_.advection_order == 2 ? sweep(Upwind2{}) : sweep(Upwind3{});
 }
 
 StepStats OGridFlow::step(const Pose& pose) {
@@ -281,8 +296,8 @@ StepStats OGridFlow::advance(const Pose& target) {
       rate = rhs(r_);
     st.cfl = std::max(st.cfl, rate * dt_in);
     if (!(rate * dt_in <= params_.max_cfl))
-      throw DivergenceError("O-grid: CFL " + std::to_string(rate * dt_in) + " at t = " +
-                            std::to_string(t_));
+      throw DivergenceError("O-grid: CFL " + std::to_string(rate * dt_in) +
+                            " at t = " + std::to_string(t_));
     substep(implicit(level), dt_in);
     if (k + 1 < substeps)
       solve_wall(implicit(level), between(start, target, double(k + 1) / substeps));
@@ -358,8 +373,7 @@ void OGridFlow::solve_wall(const Implicit& op, const Pose& pose) {
   poisson_.field_rows(spectrum_, 1, 2, near_wall_.data());
   double flux = 0.0;
   for (int i = 0; i < n; ++i) {
-    wall_rhs_(i) =
-        2.0 * Om * grid_.h2(i) / wall_c1_ - near_wall_[i] + wall_c2_ * near_wall_[i + n];
+    wall_rhs_(i) = 2.0 * Om * grid_.h2(i) / wall_c1_ - near_wall_[i] + wall_c2_ * near_wall_[i + n];
     flux += d1_ * omega_p_[i + n] + d2_ * omega_p_[i + 2 * n];
   }
   wall_rhs_(n) = wall_circulation_target(pose) - flux;

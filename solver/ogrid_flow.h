@@ -44,6 +44,9 @@ struct OGridFlowParams {
   double dt = 1e-4;
   double max_cfl = 1.0;    // a substep above this is divergence
   double target_cfl = 0.4; // substeps (2, 4 or 8) when a step of dt would exceed this
+  // Upwinding of the advective term: 3 (third order, the default) or 2 (second order, the
+  // more dissipative scheme; for sensitivity studies of the vortex dynamics).
+  int advection_order = 3;
   std::function<Vec2(double)> freestream = [](double) { return Vec2{1.0, 0.0}; };
 };
 
@@ -123,11 +126,11 @@ private:
   Eigen::VectorXd wall_rhs_, wall_z_;
   OGridPoisson::Spectrum spectrum_, correction_;
   std::vector<double> near_wall_; // lines 1 and 2 of the particular streamfunction
-  int level_ = 0;        // substep level of the last step (set_pose solves its wall)
-  double dt_prev_ = 0.0; // the last substep's length (variable-step AB2)
-  std::vector<char> outflow_; // far-field nodes where the flow leaves
+  int level_ = 0;                 // substep level of the last step (set_pose solves its wall)
+  double dt_prev_ = 0.0;          // the last substep's length (variable-step AB2)
+  std::vector<char> outflow_;     // far-field nodes where the flow leaves
   double s1_ = 0, s2_ = 0, d0_ = 0, d1_ = 0, d2_ = 0; // wall stencils in xi
-  double wall_c1_ = 0, wall_c2_ = 0;                 // wall vorticity from psi (c2 / c1)
+  double wall_c1_ = 0, wall_c2_ = 0;                  // wall vorticity from psi (c2 / c1)
   double psi_b_ = 0.0, t_ = 0.0;
   long long n_ = 0;
   bool have_old_ = false;

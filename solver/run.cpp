@@ -75,6 +75,7 @@ int run_prescribed(const CaseConfig& c, const std::filesystem::path& out,
   op.nu = params.nu;
   op.freestream = params.freestream;
   op.max_cfl = fc.max_cfl;
+  op.advection_order = fc.ogrid_advection_order;
   if (body_fitted)
     op.dt = fc.dt > 0 ? fc.dt : ogrid_stable_dt(*og, op.nu, u_scale, fc.cfl);
   params.dt = body_fitted ? op.dt : fc.dt > 0 ? fc.dt : stable_dt(grid, params.nu, u_scale, fc.cfl);
@@ -119,7 +120,9 @@ int run_prescribed(const CaseConfig& c, const std::filesystem::path& out,
         << cartesian->poisson_factor_seconds() << " s\n";
   std::ofstream ts(out / "timeseries.csv");
   ts.precision(12);
-  ts << "t,x,y,angle,vx,vy,omega,CD,CL,CM,cfl" << (cv ? ",CD_cv,CL_cv" : "") << "\n";
+  // CD_viscous, CL_viscous: the shear stress's part of CD and CL (the rest is pressure).
+  ts << "t,x,y,angle,vx,vy,omega,CD,CL,CM,cfl,CD_viscous,CL_viscous" << (cv ? ",CD_cv,CL_cv" : "")
+     << "\n";
   const long long total = static_cast<long long>(std::ceil(fc.t_end / params.dt - 1e-9));
   std::vector<double> tt, cd, cl, cd_cv, cl_cv;
   // The box's momentum at the last three steps, for a second-order dM/dt.
@@ -150,7 +153,8 @@ int run_prescribed(const CaseConfig& c, const std::filesystem::path& out,
         throw DivergenceError("the forces became NaN at t = " + std::to_string(solver.time()));
       ts << solver.time() << "," << pose.position.x << "," << pose.position.y << "," << pose.angle
          << "," << pose.velocity.x << "," << pose.velocity.y << "," << pose.omega << "," << CD
-         << "," << CL << "," << CM << "," << st.cfl;
+         << "," << CL << "," << CM << "," << st.cfl << "," << f.viscous_force.x / q << ","
+         << f.viscous_force.y / q;
       double CD_cv = 0, CL_cv = 0;
       if (cv) {
         // One-sided second-order difference (first order on the first two steps).
@@ -201,8 +205,8 @@ int run_prescribed(const CaseConfig& c, const std::filesystem::path& out,
   m["solver"] = fc.solver;
   m["cells"] = solver.cells();
   if (body_fitted) {
-    m["nx"] = og->n(); // round the body
-    m["ny"] = og->m() + 1; // across
+    m["nx"] = og->n();                                     // round the body
+    m["ny"] = og->m() + 1;                                 // across
     m["dx_min"] = fc.thickness * 0.5 * ospec.wall_spacing; // first cell at the nose
   } else {
     m["nx"] = grid.nx();
@@ -220,12 +224,11 @@ int run_prescribed(const CaseConfig& c, const std::filesystem::path& out,
   m["ns_per_cell_step"] =
       solver.steps() > 0 ? 1e9 * wall / (double(solver.steps()) * solver.cells()) : 0;
   m["average_from"] = fc.average_from;
-  m["pressure"] = {{"solver", fc.pressure_solver},
-                   {"tolerance", fc.pressure_tolerance},
-                   {"iterations_per_step",
-                    solver.steps() > 0
-                        ? double(solver.pressure_iterations()) / double(solver.steps())
-                        : 0.0}};
+  m["pressure"] = {
+      {"solver", fc.pressure_solver},
+      {"tolerance", fc.pressure_tolerance},
+      {"iterations_per_step",
+       solver.steps() > 0 ? double(solver.pressure_iterations()) / double(solver.steps()) : 0.0}};
   if (!cd.empty()) {
     double mcd = 0, mcl = 0, lo = cl[0], hi = cl[0];
     for (std::size_t k = 0; k < cd.size(); ++k) {

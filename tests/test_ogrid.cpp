@@ -1,11 +1,11 @@
 // The body-fitted O-grid solver: the streamfunction solve, potential-flow added mass, symmetry,
 // bit-exact restarts, and a coarse version of the prescribed heaving and pitching foil against
 // the OpenFOAM reference (cases/validation/reference).
-#include "foil_flow.h"
 #include "case_config.h"
+#include "foil_flow.h"
 #include "history_compare.h"
-#include "run.h"
 #include "ogrid_flow.h"
+#include "run.h"
 
 #include <cmath>
 #include <cstdio>
@@ -68,6 +68,23 @@ TEST(OGrid, GeometryPutsTheWallOnTheEllipse) {
   EXPECT_NEAR(std::sqrt(g.h2(g.n() / 4)) * (g.xi(1) - g.xi(0)), s.a * s.wall_spacing, 1e-12);
   const Vec2 far = g.position(g.n() * g.m()) - s.centre;
   EXPECT_NEAR(far.x, s.far_field, 1e-9);
+}
+
+// Beyond outer_from the spacing across grows again by outer_growth: fewer lines, the same
+// lines inside outer_from, the far field still reached, and spacings that never shrink.
+TEST(OGrid, OuterGrowthCoarsensOnlyBeyondOuterFrom) {
+  OGridSpec square = coarse_spec(), stretched = coarse_spec();
+  stretched.outer_growth = 1.06;
+  const OGrid a(square), b(stretched);
+  EXPECT_LT(b.m(), a.m() - 10);
+  const double xi_outer = std::acosh(stretched.outer_from / a.focal());
+  for (int j = 0; j <= b.m() && b.xi(j) <= xi_outer; ++j)
+    EXPECT_DOUBLE_EQ(b.xi(j), a.xi(j));
+  for (int j = 2; j < b.m(); ++j)
+    EXPECT_GE(b.xi(j) - b.xi(j - 1), (b.xi(j - 1) - b.xi(j - 2)) * (1 - 1e-12));
+  EXPECT_NEAR((b.position(b.n() * b.m()) - stretched.centre).x, stretched.far_field, 1e-9);
+  stretched.outer_growth = 0.9;
+  EXPECT_THROW(OGrid{stretched}, std::invalid_argument);
 }
 
 TEST(OGrid, StreamfunctionSolveInvertsItsOperator) {
@@ -139,20 +156,32 @@ TEST(OGridFlow, AcceleratedEllipseFeelsThePotentialFlowAddedMass) {
   }
 }
 
+// Both advection schemes (third- and second-order upwinding).
 TEST(OGridFlow, SymmetricFoilHasNoLiftAndADrag) {
-  OGridFlowParams p;
-  p.nu = 1e-3;
-  p.dt = ogrid_stable_dt(OGrid(coarse_spec()), p.nu, 2.0, 0.2);
-  OGridFlow f(coarse_spec(), p, Pose{});
-  while (f.time() < 0.5)
-    f.step(Pose{});
-  const Forces F = f.forces();
-  EXPECT_NEAR(F.force.y, 0.0, 1e-9);
-  EXPECT_NEAR(F.moment, 0.0, 1e-9);
-  // Re = 1000 at t = 0.6: a positive drag, friction a part of it
-  EXPECT_GT(F.force.x, 0.0);
-  EXPECT_GT(F.viscous_force.x, 0.0);
-  EXPECT_LT(F.force.x, 0.2);
+  double drag[2] = {0, 0};
+  for (int order : {3, 2}) {
+    OGridFlowParams p;
+    p.nu = 1e-3;
+    p.advection_order = order;
+    p.dt = ogrid_stable_dt(OGrid(coarse_spec()), p.nu, 2.0, 0.2);
+    OGridFlow f(coarse_spec(), p, Pose{});
+    while (f.time() < 0.5)
+      f.step(Pose{});
+    const Forces F = f.forces();
+    EXPECT_NEAR(F.force.y, 0.0, 1e-9);
+    EXPECT_NEAR(F.moment, 0.0, 1e-9);
+    // Re = 1000 at t = 0.5: a positive drag, friction a part of it
+    EXPECT_GT(F.force.x, 0.0);
+    EXPECT_GT(F.viscous_force.x, 0.0);
+    EXPECT_LT(F.force.x, 0.2);
+    drag[order - 2] = F.force.x;
+  }
+  // An attached, steady-ish boundary layer: the scheme hardly matters.
+  std::printf("drag at t = 0.5: upwind3 %.6f, upwind2 %.6f\n", drag[1], drag[0]);
+  EXPECT_NEAR(drag[0], drag[1], 0.05 * drag[1]);
+  OGridFlowParams bad;
+  bad.advection_order = 1;
+  EXPECT_THROW(OGridFlow(coarse_spec(), bad, Pose{}), std::invalid_argument);
 }
 
 TEST(OGridFlow, SavedStateContinuesBitForBit) {
