@@ -217,7 +217,9 @@ int run_prescribed(const CaseConfig& c, const std::filesystem::path& out,
   m["steps"] = solver.steps();
   m["t_end"] = solver.time();
   m["nu"] = params.nu;
-  m["convection"] = fc.convection;
+  // The O-grid has its own schemes: upwinded vorticity advection, a direct streamfunction solve.
+  m["convection"] = body_fitted ? (fc.ogrid_advection_order == 2 ? "upwind2" : "upwind3")
+                                : fc.convection;
   m["max_cfl"] = max_cfl;
   m["threads"] = thread_count();
   m["wall_s"] = wall;
@@ -225,7 +227,7 @@ int run_prescribed(const CaseConfig& c, const std::filesystem::path& out,
       solver.steps() > 0 ? 1e9 * wall / (double(solver.steps()) * solver.cells()) : 0;
   m["average_from"] = fc.average_from;
   m["pressure"] = {
-      {"solver", fc.pressure_solver},
+      {"solver", body_fitted ? "fft-tridiagonal" : fc.pressure_solver},
       {"tolerance", fc.pressure_tolerance},
       {"iterations_per_step",
        solver.steps() > 0 ? double(solver.pressure_iterations()) / double(solver.steps()) : 0.0}};

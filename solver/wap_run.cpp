@@ -425,7 +425,7 @@ int run_wap(const CaseConfig& c, const fs::path& out, const RunControl& control)
   m["lev_CT_opt"] = lev.CT_opt;
   m["lev_CT_opt_ueff2"] = lev.CT_opt_ueff2;
   m["preset"] = w.preset;
-  m["convection"] = s.flow.convection;
+  m["convection"] = body_fitted ? "upwind3" : s.flow.convection; // the O-grid's own scheme
   m["solver"] = s.flow.solver;
   m["cells"] = flow.cells();
   if (body_fitted) {
@@ -450,7 +450,8 @@ int run_wap(const CaseConfig& c, const fs::path& out, const RunControl& control)
     warnings.push_back("simulation.frame = 'heave' does not apply to the O-grid (it moves with "
                        "the foil); the run is the same as an inertial one");
   m["warnings"] = warnings;
-  m["pressure"] = {{"solver", s.flow.pressure_solver}, {"tolerance", s.flow.pressure_tolerance}};
+  m["pressure"] = {{"solver", body_fitted ? "fft-tridiagonal" : s.flow.pressure_solver},
+                   {"tolerance", s.flow.pressure_tolerance}};
   m["performance"] = {
       {"wall_s", wall},
       // this session's (a resumed run counts anew), like the wall time

@@ -1,0 +1,121 @@
+#!/usr/bin/env python3
+"""Turn an OpenFOAM `forces` function object's output into a reference history for
+`wap compare`: columns t, CT, CL, CM (+ CT_pressure, CT_viscous), every --dt.
+
+The coefficients follow the reference's definitions (../shared/peers/openfoam/README.md): a
+2D case one cell thick of span `--span`, U = 1, rho = 1, chord 1, so q = 0.5 * span;
+CT = -Fx / q, CL = Fy / q, and the moment about the moving pivot (x_p, h(t)) from the moment
+about the origin, C_M = [Mz - (x_p Fy - h Fx)] / q. h(t) comes from a wap motion table
+(`t x y angle`, its `y` column), or for a prescribed harmonic case from --harmonic AMP FREQ
+(h = AMP sin(2 pi FREQ t)).
+
+Usage:
+  openfoam_reference_csv.py RUN_DIR OUT.csv (--motion TABLE | --harmonic AMP FREQ)
+                            [--pivot 0.1] [--span 0.1] [--dt 0.01] [--comment TEXT]
+"""
+import argparse
+import math
+import re
+import sys
+
+
+def read_vectors(path):
+    """Rows of (t, [numbers...]) from an OpenFOAM .dat file with '(x y z)' groups."""
+    rows = []
+    with open(path) as fh:
+        for line in fh:
+            if line.startswith('#') or not line.strip():
+                continue
+            nums = [float(v) for v in re.findall(r'[-+0-9.eE]+', line.replace('(', ' ').replace(')', ' '))]
+            rows.append((nums[0], nums[1:]))
+    return rows
+
+
+def read_motion(path):
+    ts, hs = [], []
+    with open(path) as fh:
+        header = None
+        for line in fh:
+            if line.startswith('#') or not line.strip():
+                continue
+            parts = line.split()
+            if header is None:
+                header = parts
+                continue
+            row = dict(zip(header, map(float, parts)))
+            ts.append(row['t'])
+            hs.append(row['y'])
+    return ts, hs
+
+
+def interp(x, xs, ys):
+    """Linear interpolation on increasing xs (clamped at the ends)."""
+    if x <= xs[0]:
+        return ys[0]
+    if x >= xs[-1]:
+        return ys[-1]
+    lo, hi = 0, len(xs) - 1
+    while hi - lo > 1:
+        mid = (lo + hi) // 2
+        if xs[mid] <= x:
+            lo = mid
+        else:
+            hi = mid
+    f = (x - xs[lo]) / (xs[hi] - xs[lo])
+    return ys[lo] + f * (ys[hi] - ys[lo])
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.split('\n')[0])
+    ap.add_argument('run')
+    ap.add_argument('out')
+    g = ap.add_mutually_exclusive_group(required=True)
+    g.add_argument('--motion', help='wap motion table (t x y angle)')
+    g.add_argument('--harmonic', nargs=2, type=float, metavar=('AMP', 'FREQ'))
+    ap.add_argument('--pivot', type=float, default=0.1)
+    ap.add_argument('--span', type=float, default=0.1)
+    ap.add_argument('--dt', type=float, default=0.01)
+    ap.add_argument('--comment', default='')
+    a = ap.parse_args()
+
+    base = a.run.rstrip('/') + '/postProcessing/forces/0/'
+    force = read_vectors(base + 'force.dat')
+    moment = read_vectors(base + 'moment.dat')
+    n = min(len(force), len(moment))
+    if n < 2:
+        sys.exit('%s: fewer than two force samples' % base)
+    if a.motion:
+        mt, mh = read_motion(a.motion)
+        height = lambda t: interp(t, mt, mh)
+    else:
+        amp, freq = a.harmonic
+        height = lambda t: amp * math.sin(2 * math.pi * freq * t)
+    q = 0.5 * a.span
+    ts, cols = [], []
+    for (t, f), (_, m) in zip(force[:n], moment[:n]):
+        fx, fy = f[0], f[1]
+        fpx, fvx = f[3], f[6]
+        mz = m[2]
+        h = height(t)
+        ts.append(t)
+        cols.append((-fx / q, fy / q, (mz - (a.pivot * fy - h * fx)) / q, -fpx / q, -fvx / q))
+    with open(a.out, 'w') as out:
+        out.write('# OpenFOAM forces of %s, as coefficients (scripts/openfoam_reference_csv.py), '
+                  'linearly interpolated onto %g%s\n' % (a.run, a.dt, '; ' + a.comment if a.comment else ''))
+        out.write('t,CT,CL,CM,CT_pressure,CT_viscous\n')
+        k, t = 0, 0.0
+        i = 0
+        while t <= ts[-1] + 1e-12:
+            while i + 1 < n and ts[i + 1] < t:
+                i += 1
+            if t >= ts[0]:
+                j = min(i + 1, n - 1)
+                f = 0.0 if ts[j] == ts[i] else (t - ts[i]) / (ts[j] - ts[i])
+                row = [cols[i][c] + f * (cols[j][c] - cols[i][c]) for c in range(5)]
+                out.write('%.4f,' % t + ','.join('%.6g' % v for v in row) + '\n')
+            k += 1
+            t = k * a.dt
+
+
+if __name__ == '__main__':
+    main()
