@@ -35,7 +35,9 @@ OGrid::OGrid(const OGridSpec& s) : spec_(s) {
   double d = std::min(s.wall_spacing, cap);
   while (xi_.back() + d < xi_end) {
     xi_.push_back(xi_.back() + d);
-    d = xi_.back() < xi_outer ? std::min(d * s.growth, cap) : std::max(d, cap) * s.outer_growth;
+    // Grow to the cap first; only lines past outer_from whose spacing has reached it grow on
+    // (so outer_growth = 1 gives exactly the square-celled grid).
+    d = xi_.back() < xi_outer || d < cap ? std::min(d * s.growth, cap) : d * s.outer_growth;
   }
   // The last line on the far field: stretch the last interval rather than add a sliver.
   if (xi_end - xi_.back() < 0.5 * d && xi_.size() > 2)

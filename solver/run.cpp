@@ -218,8 +218,7 @@ int run_prescribed(const CaseConfig& c, const std::filesystem::path& out,
   m["t_end"] = solver.time();
   m["nu"] = params.nu;
   // The O-grid has its own schemes: upwinded vorticity advection, a direct streamfunction solve.
-  m["convection"] = body_fitted ? (fc.ogrid_advection_order == 2 ? "upwind2" : "upwind3")
-                                : fc.convection;
+  m["convection"] = body_fitted ? (op.advection_order == 2 ? "upwind2" : "upwind3") : fc.convection;
   m["max_cfl"] = max_cfl;
   m["threads"] = thread_count();
   m["wall_s"] = wall;

@@ -226,9 +226,9 @@ int run_wap(const CaseConfig& c, const fs::path& out, const RunControl& control)
     log << "grid " << grid.nx() << " x " << grid.ny() << " = " << grid.cells() << " cells, dx "
         << s.flow.dx << ", convection " << s.flow.convection;
   }
-  log << ", dt " << dt << ", " << total << " steps, coupling " << w.scheme
-      << ", St_w " << s.forcing.St_w << ", f_eff " << s.forcing.f_eff << ", K " << s.K << ", "
-      << thread_count() << " thread(s)\n";
+  log << ", dt " << dt << ", " << total << " steps, coupling " << w.scheme << ", St_w "
+      << s.forcing.St_w << ", f_eff " << s.forcing.f_eff << ", K " << s.K << ", " << thread_count()
+      << " thread(s)\n";
   std::ofstream ts(ts_path, std::ios::app);
   ts.precision(12);
   const PitchParams pp{w.inertia, s.K, w.damping, w.theta_max};
@@ -425,7 +425,9 @@ int run_wap(const CaseConfig& c, const fs::path& out, const RunControl& control)
   m["lev_CT_opt"] = lev.CT_opt;
   m["lev_CT_opt_ueff2"] = lev.CT_opt_ueff2;
   m["preset"] = w.preset;
-  m["convection"] = body_fitted ? "upwind3" : s.flow.convection; // the O-grid's own scheme
+  m["convection"] = body_fitted
+                        ? (op.advection_order == 2 ? "upwind2" : "upwind3") // the O-grid's own
+                        : s.flow.convection;
   m["solver"] = s.flow.solver;
   m["cells"] = flow.cells();
   if (body_fitted) {
