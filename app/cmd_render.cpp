@@ -8,6 +8,7 @@
 #include "frame_labels.h"
 #include "movie.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -88,8 +89,12 @@ Action add_render(CLI::App& app) {
       if (!(so.view[1] > so.view[0] && so.view[3] > so.view[2]))
         throw InputError("--view: need x0 < x1 and y0 < y1");
     } else {
-      const double half = 2.5 * so.height / so.width;
-      so.view = {-1.0, 4.0, -half, half};
+      // x in [-1, 4], narrowed to the fields' own extent (a generic run's crop box is smaller).
+      const render::LoadedFrame first = render::load_frame(entries.front());
+      const double x0 = std::max(-1.0, first.frame.x.front()),
+                   x1 = std::min(4.0, first.frame.x.back());
+      const double half = 0.5 * (x1 - x0) * so.height / so.width;
+      so.view = {x0, x1, -half, half};
     }
     render::VorticityRenderer renderer(so);
     fs::create_directories(run / "frames");

@@ -6,6 +6,7 @@
 #include "error.h"
 #include "frame_labels.h"
 #include "movie.h"
+#include "paraview_view.h"
 #include "run.h"
 #include "wap_run.h"
 
@@ -108,7 +109,8 @@ Action add_run(CLI::App& app) {
         std::filesystem::create_directories(std::filesystem::path(out) / "frames");
         ctl.stream_interval = o->render_interval;
         if (resume) // continue the numbering after the frames already there
-          for (const auto& e : std::filesystem::directory_iterator(std::filesystem::path(out) / "frames"))
+          for (const auto& e :
+               std::filesystem::directory_iterator(std::filesystem::path(out) / "frames"))
             if (e.path().extension() == ".png")
               ++frame;
         ctl.on_fields = [&](const FieldSnapshot& snap) {
@@ -154,6 +156,9 @@ Action add_run(CLI::App& app) {
       if (tty)
         std::fprintf(stderr, "\n");
     }
+    // A run with fields gets its ParaView view (paraview --script=RUN/view.py).
+    if (std::filesystem::exists(std::filesystem::path(out) / "fields.pvd"))
+      write_paraview_view(out, 0.0);
     std::cout << (rc == 0 ? "finished: " : "DIVERGED (see metrics.json): ") << out << "\n";
     return rc;
   };

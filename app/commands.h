@@ -16,5 +16,6 @@ Action add_study(CLI::App& app);
 Action add_render(CLI::App& app);
 Action add_bench(CLI::App& app);
 Action add_compare(CLI::App& app);
+Action add_paraview(CLI::App& app);
 
 } // namespace wap::cli

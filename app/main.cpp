@@ -25,6 +25,7 @@ int main(int argc, char** argv) {
   add(wap::cli::add_levbm);
   add(wap::cli::add_run);
   add(wap::cli::add_render);
+  add(wap::cli::add_paraview);
   add(wap::cli::add_study);
   add(wap::cli::add_report);
   add(wap::cli::add_demo);

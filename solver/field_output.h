@@ -1,8 +1,11 @@
 #pragma once
-// Flow fields for ParaView (VTK XML, appended raw binary): per output time a rectilinear grid
-// fields/NNNNNN.vtr with the stretched grid's true coordinates (point data: vorticity at the
-// cell corners; cell data: u, v, p at the centres and body_mask), and the foil outline
-// body/NNNNNN.vtp with h, theta, CT, time as field data; fields.pvd and body.pvd collect them.
+// Flow fields for ParaView (VTK XML, appended raw binary, Float32): per output time a
+// rectilinear grid fields/NNNNNN.vtr and the body outline body/NNNNNN.vtp; fields.pvd and
+// body.pvd collect them. Everything is point data, so ParaView's Stream Tracer, Glyph and
+// contour filters work without a Cell Data to Point Data step: `velocity` (3 components, the
+// lab-frame velocity), `vorticity`, `p` (when the solver has a pressure field), `Q` (the
+// Q-criterion, for vortex identification) and `body_mask` (1 inside the body). Names and units
+// in docs/render.md.
 #include "body.h"
 #include "flow.h"
 #include "pvd.h"
@@ -21,15 +24,32 @@ struct CropBox {
 // One instant, as plain arrays (what the renderer and the writers need).
 struct FieldSnapshot {
   double t = 0.0;
-  std::vector<double> x, y;         // point coordinates of the (cropped) grid
-  std::vector<float> vorticity;     // at the points, x fastest
-  std::vector<float> u, v, p, mask; // at the cells
-  std::vector<Vec2> outline;        // body polygon in the lab frame
+  std::vector<double> x, y;     // point coordinates of the (cropped) grid
+  std::vector<float> vorticity; // every array at the points, x fastest
+  std::vector<float> u, v;      // velocity components
+  std::vector<float> p;         // empty when the solver has no pressure field (the O-grid)
+  std::vector<float> mask;      // 1 inside the body, 0 in the fluid
+  std::vector<Vec2> outline;    // body polygon, in the same frame as x, y
+  // Foil state for the labels (WAP runs; a generic run's body: y, angle, -CD).
   double h = 0.0, theta = 0.0, CT = 0.0;
+  // Generic runs: the body's force and moment coefficients (0 for WAP runs, which have CT).
+  double CD = 0.0, CL = 0.0, CM = 0.0;
+  // The frame of x, y: true = the lab (inertial) frame; false = the solver's heave-following
+  // frame. frame_shift_y is what was added to the solver's y to give these coordinates.
+  bool lab_frame = true;
+  double frame_shift_y = 0.0;
 };
 
 FieldSnapshot take_snapshot(const FlowSolver& flow, const Shape* shape, const Pose& pose,
                             const CropBox& crop);
+
+// A snapshot of a heave-following grid moved to the lab frame: y += h, v += hdot, and the
+// pressure loses the frame's fictitious ḧ y (the moving grid's pressure carries it).
+void shift_to_lab_frame(FieldSnapshot& s, double h, double hdot, double hddot);
+
+// The Q-criterion at the points, Q = (|Omega|^2 - |S|^2) / 2 = -(u_x^2 + v_y^2)/2 - u_y v_x
+// (central differences on the non-uniform grid, one-sided at the edges; 0 inside the body).
+std::vector<float> q_criterion(const FieldSnapshot& s);
 
 // Writes fields/NNNNNN.vtr and body/NNNNNN.vtp under `dir` (index = their number).
 void write_snapshot(const std::filesystem::path& dir, int index, const FieldSnapshot& s);

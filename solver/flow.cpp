@@ -449,6 +449,33 @@ void FlowSolver::vorticity_at_corners(std::vector<float>& out) const {
     }
 }
 
+void FlowSolver::velocity_pressure_at_corners(std::vector<float>& u, std::vector<float>& v,
+                                              std::vector<float>& p) const {
+  const int nx = grid_.nx(), ny = grid_.ny();
+  const std::size_t n = static_cast<std::size_t>(nx + 1) * (ny + 1);
+  u.resize(n);
+  v.resize(n);
+  p.resize(n);
+#pragma omp parallel for schedule(static)
+  for (int j = 0; j <= ny; ++j)
+    for (int i = 0; i <= nx; ++i) {
+      const std::size_t k = i + static_cast<std::size_t>(j) * (nx + 1);
+      // u(i, j) sits at (XF(i), YC(j)): the corner YF(j) lies between YC(j - 1) and YC(j).
+      const double ay = (YF(j) - YC(j - 1)) / (YC(j) - YC(j - 1));
+      u[k] = static_cast<float>((1 - ay) * u_(i, j - 1) + ay * u_(i, j));
+      const double ax = (XF(i) - XC(i - 1)) / (XC(i) - XC(i - 1));
+      v[k] = static_cast<float>((1 - ax) * v_(i - 1, j) + ax * v_(i, j));
+      double sum = 0.0;
+      int cells = 0;
+      for (int jj = std::max(j - 1, 0); jj <= std::min(j, ny - 1); ++jj)
+        for (int ii = std::max(i - 1, 0); ii <= std::min(i, nx - 1); ++ii) {
+          sum += p_(ii, jj);
+          ++cells;
+        }
+      p[k] = static_cast<float>(sum / cells);
+    }
+}
+
 void FlowSolver::save(std::vector<double>& out) const {
   out.clear();
   out.push_back(t_);

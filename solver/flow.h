@@ -77,6 +77,11 @@ public:
   // omega_z = dv/dx - du/dy at the grid points (cell corners), (nx + 1) (ny + 1), x fastest:
   // the natural place of vorticity on a staggered grid.
   void vorticity_at_corners(std::vector<float>& out) const;
+  // Velocity and pressure at the same points, for field output: u, v interpolated linearly
+  // along the face they live on (ghosts carry the boundary conditions), p the mean of the
+  // cells that share the corner (one or two at the domain's edges).
+  void velocity_pressure_at_corners(std::vector<float>& u, std::vector<float>& v,
+                                    std::vector<float>& p) const;
   double poisson_factor_seconds() const { return poisson_.factor_seconds(); }
   const PoissonSolver& poisson() const { return poisson_; }
 

@@ -175,6 +175,15 @@ FlowCase read_flow_case(TableReader& root) {
     c.reference_length = o.number("reference_length", c.reference_length, pos);
     c.reference_velocity = o.number("reference_velocity", c.reference_velocity, {0.0, 1e6});
     c.average_from = o.number("average_from", c.average_from, {0.0, 1e7});
+    c.fields_every = o.number("fields_every", c.t_end / 50.0, {0.0, 1e6});
+    c.fields_x_min = o.number("fields_x_min", c.fields_x_min, {-1000.0, 1000.0});
+    c.fields_x_max = o.number("fields_x_max", c.fields_x_max, {-1000.0, 1000.0});
+    c.fields_y_min = o.number("fields_y_min", c.fields_y_min, {-1000.0, 1000.0});
+    c.fields_y_max = o.number("fields_y_max", c.fields_y_max, {-1000.0, 1000.0});
+    if (!(c.fields_x_max > c.fields_x_min))
+      throw InputError(o.where("fields_x_max") + " must be greater than fields_x_min");
+    if (!(c.fields_y_max > c.fields_y_min))
+      throw InputError(o.where("fields_y_max") + " must be greater than fields_y_min");
     o.finish();
   }
   if (root.has("control_volume")) {
@@ -269,7 +278,12 @@ void write_flow_case(const FlowCase& c, toml::table& root) {
   root.insert_or_assign("output", toml::table{{"every", c.every},
                                               {"reference_length", c.reference_length},
                                               {"reference_velocity", c.reference_velocity},
-                                              {"average_from", c.average_from}});
+                                              {"average_from", c.average_from},
+                                              {"fields_every", c.fields_every},
+                                              {"fields_x_min", c.fields_x_min},
+                                              {"fields_x_max", c.fields_x_max},
+                                              {"fields_y_min", c.fields_y_min},
+                                              {"fields_y_max", c.fields_y_max}});
   if (c.control_volume)
     root.insert_or_assign("control_volume", toml::table{{"x_min", c.cv_x_min},
                                                         {"x_max", c.cv_x_max},

@@ -68,6 +68,10 @@ struct FlowCase {
   int every = 1;
   double reference_length = 1.0, reference_velocity = 0.0; // 0: |free stream| (or 1)
   double average_from = 0.0;                               // metrics.json averages over t >= this
+  // Field files (fields/*.vtr, body/*.vtp, as WAP runs write them): simulated time between
+  // them (0: none; unset: t_end / 50, so every run can be looked at) and the crop box.
+  double fields_every = -1.0;
+  double fields_x_min = -1.0, fields_x_max = 3.0, fields_y_min = -1.5, fields_y_max = 1.5;
   // [control_volume]: a box round the body for the momentum-balance force (absent: none).
   bool control_volume = false;
   double cv_x_min = 0, cv_x_max = 0, cv_y_min = 0, cv_y_max = 0;

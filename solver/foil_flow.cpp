@@ -31,8 +31,7 @@ public:
   double time() const override { return flow_.time(); }
   long long steps() const override { return flow_.steps(); }
   long long cells() const override { return flow_.grid().cells(); }
-  FieldSnapshot snapshot(const Shape* shape, const Pose& pose,
-                         const CropBox& crop) const override {
+  FieldSnapshot snapshot(const Shape* shape, const Pose& pose, const CropBox& crop) const override {
     return take_snapshot(flow_, shape, pose, crop);
   }
   void save(std::vector<double>& out) const override { flow_.save(out); }
@@ -58,8 +57,7 @@ public:
   double time() const override { return flow_.time(); }
   long long steps() const override { return flow_.steps(); }
   long long cells() const override { return flow_.grid().nodes(); }
-  FieldSnapshot snapshot(const Shape* shape, const Pose& pose,
-                         const CropBox& crop) const override {
+  FieldSnapshot snapshot(const Shape* shape, const Pose& pose, const CropBox& crop) const override {
     return ogrid_snapshot(flow_, shape, pose, crop, sample_dx_);
   }
   void save(std::vector<double>& out) const override { flow_.save(out); }
@@ -89,8 +87,10 @@ FieldSnapshot ogrid_snapshot(const OGridFlow& flow, const Shape* shape, const Po
   s.t = flow.time();
   // The crop box, clipped to the far field, on a uniform grid.
   const double R = flow.grid().spec().far_field;
-  const double x0 = std::max(crop.x0, pose.position.x - R), x1 = std::min(crop.x1, pose.position.x + R);
-  const double y0 = std::max(crop.y0, pose.position.y - R), y1 = std::min(crop.y1, pose.position.y + R);
+  const double x0 = std::max(crop.x0, pose.position.x - R),
+               x1 = std::min(crop.x1, pose.position.x + R);
+  const double y0 = std::max(crop.y0, pose.position.y - R),
+               y1 = std::min(crop.y1, pose.position.y + R);
   const int nx = std::max(1, static_cast<int>(std::ceil((x1 - x0) / dx)));
   const int ny = std::max(1, static_cast<int>(std::ceil((y1 - y0) / dx)));
   for (int i = 0; i <= nx; ++i)
@@ -112,22 +112,20 @@ FieldSnapshot ogrid_snapshot(const OGridFlow& flow, const Shape* shape, const Po
     u = place.rotate(body) + q.velocity;
     return true;
   };
-  s.vorticity.reserve(s.x.size() * s.y.size());
+  // No pressure field: the vorticity-streamfunction solver has the pressure on the wall only.
+  const std::size_t points = s.x.size() * s.y.size();
+  s.vorticity.reserve(points);
+  s.u.reserve(points);
+  s.v.reserve(points);
+  s.mask.reserve(points);
   for (int j = 0; j <= ny; ++j)
     for (int i = 0; i <= nx; ++i) {
       Vec2 u;
       double w;
-      lab_sample(s.x[i], s.y[j], u, w);
+      const bool fluid = lab_sample(s.x[i], s.y[j], u, w);
       s.vorticity.push_back(static_cast<float>(w));
-    }
-  for (int j = 0; j < ny; ++j)
-    for (int i = 0; i < nx; ++i) {
-      Vec2 u;
-      double w;
-      const bool fluid = lab_sample(0.5 * (s.x[i] + s.x[i + 1]), 0.5 * (s.y[j] + s.y[j + 1]), u, w);
       s.u.push_back(static_cast<float>(u.x));
       s.v.push_back(static_cast<float>(u.y));
-      s.p.push_back(0.0f);
       s.mask.push_back(fluid ? 0.0f : 1.0f);
     }
   if (shape)

@@ -3,12 +3,14 @@
 #include "atomic_file.h"
 #include "control_volume.h"
 #include "error.h"
+#include "field_output.h"
 #include "foil_flow.h"
 #include "forces.h"
 #include "threads.h"
 
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -134,11 +136,41 @@ int run_prescribed(const CaseConfig& c, const std::filesystem::path& out,
   RunProgress pr;
   pr.total_steps = total;
   pr.t_end = fc.t_end;
+  // Field files at constant simulated-time spacing from t = 0, as WAP runs write them.
+  const CropBox crop{fc.fields_x_min, fc.fields_x_max, fc.fields_y_min, fc.fields_y_max};
+  std::vector<std::pair<double, std::string>> field_list, body_list;
+  int field_index = 0;
+  for (const fs::path& d : {out / "fields", out / "body"})
+    fs::remove_all(d, ec); // a rerun into the same directory starts its series afresh
+  fs::remove(out / "fields.pvd", ec);
+  fs::remove(out / "body.pvd", ec);
+  auto output_fields = [&](const Pose& pose) {
+    FieldSnapshot snap = solver.snapshot(shape.get(), pose, crop);
+    const Forces f = solver.forces(pose);
+    snap.CD = f.force.x / q;
+    snap.CL = f.force.y / q;
+    snap.CM = f.moment / (q * fc.reference_length);
+    snap.h = pose.position.y;
+    snap.theta = pose.angle;
+    snap.CT = -snap.CD;
+    write_snapshot(out, field_index, snap);
+    char name[32];
+    std::snprintf(name, sizeof name, "%06d", field_index);
+    field_list.emplace_back(snap.t, std::string("fields/") + name + ".vtr");
+    body_list.emplace_back(snap.t, std::string("body/") + name + ".vtp");
+    write_pvd(out / "fields.pvd", field_list);
+    write_pvd(out / "body.pvd", body_list);
+    ++field_index;
+  };
   try {
+    if (fc.fields_every > 0)
+      output_fields(prescribed_pose(fc, 0.0));
     for (long long n = 0; n < total; ++n) {
       const Pose pose = prescribed_pose(fc, solver.time() + params.dt);
       const StepStats st = solver.step(pose);
       max_cfl = std::max(max_cfl, st.cfl);
+      if (fc.fields_every > 0 && solver.time() >= field_index * fc.fields_every - 0.5 * params.dt)
+        output_fields(pose);
       if (cv) {
         m_box[2] = m_box[1];
         m_box[1] = m_box[0];

@@ -58,6 +58,7 @@ WapConfig read_wap_config(TableReader& root) {
     c.fields_x_max = s.number("fields_x_max", c.fields_x_max, {-100.0, 100.0});
     c.fields_y_min = s.number("fields_y_min", c.fields_y_min, {-100.0, 100.0});
     c.fields_y_max = s.number("fields_y_max", c.fields_y_max, {-100.0, 100.0});
+    c.fields_frame = s.text("fields_frame", c.fields_frame, {"lab", "moving"});
     s.finish();
   }
   return c;
@@ -98,7 +99,8 @@ void write_wap_config(const WapConfig& c, toml::table& root) {
                                                   {"fields_x_min", c.fields_x_min},
                                                   {"fields_x_max", c.fields_x_max},
                                                   {"fields_y_min", c.fields_y_min},
-                                                  {"fields_y_max", c.fields_y_max}});
+                                                  {"fields_y_max", c.fields_y_max},
+                                                  {"fields_frame", c.fields_frame}});
 }
 
 PresetGrid preset_grid(const std::string& preset) {

@@ -35,9 +35,9 @@ struct WapConfig {
   // ogrid: the body-fitted grid moving with the foil (the preset sets around and
   // wall_spacing; frame does not apply: the O-grid always moves with the foil).
   std::string solver = "cartesian";
-  int around = 0;           // > 0 overrides the O-grid preset's cells round the foil
-  double wall_spacing = 0;  // > 0 overrides the O-grid preset's first spacing (in xi)
-  double heave_box = 0.8; // heave frame: half-height of the refined box round the pivot, C
+  int around = 0;          // > 0 overrides the O-grid preset's cells round the foil
+  double wall_spacing = 0; // > 0 overrides the O-grid preset's first spacing (in xi)
+  double heave_box = 0.8;  // heave frame: half-height of the refined box round the pivot, C
   double re = 1e4;
   double dx = 0.0;                           // > 0 overrides the preset's spacing
   std::string convection;                    // empty: the preset's
@@ -54,6 +54,10 @@ struct WapConfig {
   double fields_every = 0.0;   // simulated time between field outputs; 0 = none
   double fields_x_min = -1.5, fields_x_max = 4.5; // crop box of the field files
   double fields_y_min = 0.0, fields_y_max = 0.0;  // both 0: the heave range +- 1.5
+  // Frame of the field files of a heave-frame run: "lab" (the grid shifted by h(t), lab
+  // velocity and pressure: what a user comparing with an inertial run or the paper's movies
+  // expects) or "moving" (the solver's own frame, the foil at y = 0). Other runs are in the lab.
+  std::string fields_frame = "lab";
 };
 
 WapConfig read_wap_config(TableReader& root);

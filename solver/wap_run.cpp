@@ -249,7 +249,19 @@ int run_wap(const CaseConfig& c, const fs::path& out, const RunControl& control)
     body_list.resize(std::min<std::size_t>(body_list.size(), r.field_index));
   }
   auto output_fields = [&](const Pose& pose, const HeaveState& h, const PitchState& q, double CT) {
-    FieldSnapshot snap = flow.snapshot(shape.get(), pose, crop);
+    // A heave-frame grid holds the lab's crop box shifted by -h; its fields go back to the
+    // lab unless the case asks for the moving frame.
+    const bool to_lab = heave_frame && w.fields_frame == "lab";
+    CropBox c = crop;
+    if (to_lab) {
+      c.y0 -= h.h;
+      c.y1 -= h.h;
+    }
+    FieldSnapshot snap = flow.snapshot(shape.get(), pose, c);
+    if (heave_frame)
+      snap.lab_frame = false;
+    if (to_lab)
+      shift_to_lab_frame(snap, h.h, h.hdot, h.hddot);
     snap.h = h.h;
     snap.theta = q.theta;
     snap.CT = CT;

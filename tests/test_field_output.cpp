@@ -21,13 +21,12 @@ TEST(FieldOutput, VtkReadsBackEveryArray) {
   s.t = 1.25;
   s.x = {0.0, 0.1, 0.25, 0.5};
   s.y = {-1.0, 0.0, 2.0};
-  for (int k = 0; k < 12; ++k)
+  for (int k = 0; k < 12; ++k) {
     s.vorticity.push_back(0.5f * k - 2.0f);
-  for (int k = 0; k < 6; ++k) {
     s.u.push_back(1.0f + k);
     s.v.push_back(-0.25f * k);
     s.p.push_back(0.125f * k * k);
-    s.mask.push_back(k == 2 ? 1.0f : 0.0f);
+    s.mask.push_back(k == 5 ? 1.0f : 0.0f);
   }
   s.outline = {{0, 0}, {1, 0}, {0.5, 0.3}};
   s.h = 0.7;
@@ -48,19 +47,28 @@ TEST(FieldOutput, VtkReadsBackEveryArray) {
     EXPECT_DOUBLE_EQ(g->GetXCoordinates()->GetTuple1(i), s.x[i]);
   for (int j = 0; j < 3; ++j)
     EXPECT_DOUBLE_EQ(g->GetYCoordinates()->GetTuple1(j), s.y[j]);
-  vtkDataArray* w = g->GetPointData()->GetArray("vorticity");
-  ASSERT_NE(w, nullptr);
-  for (int k = 0; k < 12; ++k)
-    EXPECT_FLOAT_EQ(static_cast<float>(w->GetTuple1(k)), s.vorticity[k]);
-  const char* names[] = {"u", "v", "p", "body_mask"};
-  const std::vector<float>* data[] = {&s.u, &s.v, &s.p, &s.mask};
-  for (int a = 0; a < 4; ++a) {
-    vtkDataArray* c = g->GetCellData()->GetArray(names[a]);
+  // Everything at the points; velocity a 3-component vector, the active vectors.
+  vtkDataArray* vel = g->GetPointData()->GetVectors();
+  ASSERT_NE(vel, nullptr);
+  EXPECT_STREQ(vel->GetName(), "velocity");
+  ASSERT_EQ(vel->GetNumberOfComponents(), 3);
+  for (int k = 0; k < 12; ++k) {
+    EXPECT_FLOAT_EQ(static_cast<float>(vel->GetComponent(k, 0)), s.u[k]);
+    EXPECT_FLOAT_EQ(static_cast<float>(vel->GetComponent(k, 1)), s.v[k]);
+    EXPECT_EQ(vel->GetComponent(k, 2), 0.0);
+  }
+  const char* names[] = {"vorticity", "p", "body_mask"};
+  const std::vector<float>* data[] = {&s.vorticity, &s.p, &s.mask};
+  for (int a = 0; a < 3; ++a) {
+    vtkDataArray* c = g->GetPointData()->GetArray(names[a]);
     ASSERT_NE(c, nullptr) << names[a];
-    ASSERT_EQ(c->GetNumberOfTuples(), 6);
-    for (int k = 0; k < 6; ++k)
+    ASSERT_EQ(c->GetNumberOfTuples(), 12);
+    for (int k = 0; k < 12; ++k)
       EXPECT_FLOAT_EQ(static_cast<float>(c->GetTuple1(k)), (*data[a])[k]) << names[a];
   }
+  ASSERT_NE(g->GetPointData()->GetArray("Q"), nullptr);
+  EXPECT_EQ(g->GetCellData()->GetNumberOfArrays(), 0);
+  EXPECT_EQ(g->GetFieldData()->GetArray("lab_frame")->GetTuple1(0), 1.0);
   EXPECT_DOUBLE_EQ(g->GetFieldData()->GetArray("TimeValue")->GetTuple1(0), 1.25);
   vtkNew<vtkXMLPolyDataReader> b;
   b->SetFileName((dir / "body" / "000003.vtp").c_str());
@@ -74,4 +82,45 @@ TEST(FieldOutput, VtkReadsBackEveryArray) {
   EXPECT_DOUBLE_EQ(e[1].first, 1.25);
   EXPECT_EQ(e[1].second, "fields/000003.vtr");
   fs::remove_all(dir);
+}
+
+// Q of a solid-body rotation (u, v) = (-y, x) is +1 (rotation wins), of a pure strain
+// (u, v) = (x, -y) it is -1; linear fields, so the differences are exact on any spacing.
+TEST(FieldOutput, QCriterionOfRotationAndStrain) {
+  FieldSnapshot s;
+  s.x = {-1.0, -0.3, 0.0, 0.7, 1.5};
+  s.y = {-0.5, 0.0, 0.2, 1.0};
+  for (int pass = 0; pass < 2; ++pass) {
+    s.u.clear();
+    s.v.clear();
+    for (double y : s.y)
+      for (double x : s.x) {
+        s.u.push_back(static_cast<float>(pass == 0 ? -y : x));
+        s.v.push_back(static_cast<float>(pass == 0 ? x : -y));
+      }
+    const std::vector<float> q = q_criterion(s);
+    ASSERT_EQ(q.size(), 20u);
+    for (float v : q)
+      EXPECT_NEAR(v, pass == 0 ? 1.0 : -1.0, 1e-6);
+  }
+}
+
+// A heave-frame snapshot moved to the lab: coordinates and outline up by h, the vertical
+// velocity up by hdot, the pressure loses hddot y of the moving grid.
+TEST(FieldOutput, ShiftToTheLabFrame) {
+  FieldSnapshot s;
+  s.x = {0.0, 1.0};
+  s.y = {-1.0, 2.0};
+  s.u = s.v = s.p = s.vorticity = s.mask = std::vector<float>(4, 0.0f);
+  s.outline = {{0.5, 0.0}};
+  s.lab_frame = false;
+  shift_to_lab_frame(s, 0.3, -0.5, 2.0);
+  EXPECT_DOUBLE_EQ(s.y[0], -0.7);
+  EXPECT_DOUBLE_EQ(s.y[1], 2.3);
+  EXPECT_DOUBLE_EQ(s.outline[0].y, 0.3);
+  EXPECT_FLOAT_EQ(s.v[3], -0.5f);
+  EXPECT_FLOAT_EQ(s.p[0], 2.0f);  // -hddot * y at y = -1 (frame coordinates)
+  EXPECT_FLOAT_EQ(s.p[2], -4.0f); // at y = 2
+  EXPECT_TRUE(s.lab_frame);
+  EXPECT_DOUBLE_EQ(s.frame_shift_y, 0.3);
 }

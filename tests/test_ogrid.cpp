@@ -5,6 +5,7 @@
 #include "foil_flow.h"
 #include "history_compare.h"
 #include "ogrid_flow.h"
+#include "pvd.h"
 #include "run.h"
 
 #include <cmath>
@@ -262,11 +263,12 @@ TEST(OGridFlow, SnapshotSamplesTheLabFrameFlow) {
   const FieldSnapshot s = ogrid_snapshot(f, shape.get(), pose, {-1.0, 3.0, -1.5, 1.5}, 0.02);
   ASSERT_EQ(s.x.size(), 201u);
   ASSERT_EQ(s.y.size(), 151u);
-  ASSERT_EQ(s.u.size(), 200u * 150u);
+  ASSERT_EQ(s.u.size(), 201u * 151u);
+  ASSERT_EQ(s.mask.size(), 201u * 151u);
+  EXPECT_TRUE(s.p.empty()); // no pressure field on the O-grid
   int masked = 0;
   for (std::size_t c = 0; c < s.mask.size(); ++c) {
-    const double xc = 0.5 * (s.x[c % 200] + s.x[c % 200 + 1]);
-    const double yc = 0.5 * (s.y[c / 200] + s.y[c / 200 + 1]);
+    const double xc = s.x[c % 201], yc = s.y[c / 201];
     const bool inside = shape->inside(Placement(pose).to_body({xc, yc}));
     EXPECT_EQ(s.mask[c] == 1.0f, inside) << xc << " " << yc;
     masked += inside;
@@ -311,5 +313,13 @@ TEST(OGridFlow, CoarseReplayOfThePassiveRunFollowsTheReference) {
     EXPECT_GT(q.correlation, 0.95);
     EXPECT_LT(std::abs(q.rms / q.rms_ref - 1.0), 0.5);
   }
+  // A generic run writes fields by default, the case file's t_end / 50 apart (49.9 / 50 =
+  // 0.998, resolved when the file was read) from t = 0: here t = 0, 1, 2, 3.
+  EXPECT_DOUBLE_EQ(c.flow->fields_every, 0.998);
+  const auto fields = read_pvd(out / "fields.pvd");
+  ASSERT_EQ(fields.size(), 4u);
+  EXPECT_DOUBLE_EQ(fields.front().first, 0.0);
+  EXPECT_NEAR(fields.back().first, 3 * 0.998, 0.01);
+  EXPECT_EQ(read_pvd(out / "body.pvd").size(), 4u);
   std::filesystem::remove_all(out);
 }

@@ -1,5 +1,6 @@
 #include "atomic_file.h"
 #include "error.h"
+#include "pvd.h"
 #include "wap_run.h"
 
 #include <cmath>
@@ -10,6 +11,13 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <unistd.h>
+#include <vtkDataArray.h>
+#include <vtkFieldData.h>
+#include <vtkNew.h>
+#include <vtkPolyData.h>
+#include <vtkRectilinearGrid.h>
+#include <vtkXMLPolyDataReader.h>
+#include <vtkXMLRectilinearGridReader.h>
 
 using namespace wap;
 namespace fs = std::filesystem;
@@ -203,6 +211,58 @@ t_end = 8.0
   EXPECT_NEAR(rms[1].first, rms[0].first, 0.08 * rms[0].first);
   EXPECT_NEAR(rms[1].second, rms[0].second, 0.05 * rms[0].second);
   EXPECT_LT(cells[1], cells[0]);
+  fs::remove_all(root);
+}
+
+// A heave-frame run's field files are in the lab by default (the body outline and the grid
+// move with h(t), FieldData says so), and in the solver's frame when asked.
+TEST(WapRun, HeaveFrameFieldsAreWrittenInTheLab) {
+  const std::string base = R"(
+name = "ss2_heave_fields"
+[sea_state]
+hs_wind = 1.5
+[pitch]
+f_ratio = 5.0
+[simulation]
+preset = "coarse"
+dx = 0.05
+ramp_time = 0.5
+t_end = 4.0
+frame = "heave"
+fields_every = 2.0
+)";
+  const fs::path root = fs::temp_directory_path() / ("wap_hfields_" + std::to_string(::getpid()));
+  fs::remove_all(root);
+  for (const std::string frame : {"lab", "moving"}) {
+    const CaseConfig c = parse_case(base + "fields_frame = '" + frame + "'\n", frame + ".toml");
+    ASSERT_EQ(run_wap(c, root / frame, {}), 0);
+    const auto fields = read_pvd(root / frame / "fields.pvd");
+    ASSERT_EQ(fields.size(), 3u);
+    const double h = timeseries_rows(root / frame).back()[1]; // the last file's heave (t = 4)
+    ASSERT_GT(std::abs(h), 0.05);
+    vtkNew<vtkXMLPolyDataReader> b;
+    b->SetFileName((root / frame / "body" / "000002.vtp").c_str());
+    b->Update();
+    double y_mean = 0.0;
+    const vtkIdType n = b->GetOutput()->GetNumberOfPoints();
+    for (vtkIdType k = 0; k < n; ++k)
+      y_mean += b->GetOutput()->GetPoint(k)[1] / n;
+    vtkNew<vtkXMLRectilinearGridReader> g;
+    g->SetFileName((root / frame / "fields" / "000002.vtr").c_str());
+    g->Update();
+    const double lab = g->GetOutput()->GetFieldData()->GetArray("lab_frame")->GetTuple1(0);
+    const double shift = g->GetOutput()->GetFieldData()->GetArray("frame_shift_y")->GetTuple1(0);
+    // the outline's mean is the centroid's height: the pivot's plus at most 0.4 sin(theta)
+    if (frame == "lab") {
+      EXPECT_EQ(lab, 1.0);
+      EXPECT_NEAR(shift, h, 0.01); // the file is written within a step of t = 4
+      EXPECT_NEAR(y_mean, h, 0.25);
+    } else {
+      EXPECT_EQ(lab, 0.0);
+      EXPECT_EQ(shift, 0.0);
+      EXPECT_NEAR(y_mean, 0.0, 0.25);
+    }
+  }
   fs::remove_all(root);
 }
 
