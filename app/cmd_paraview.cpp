@@ -32,7 +32,7 @@ Action add_paraview(CLI::App& app) {
     std::cout << "wrote " << file.string() << "\n"
               << "  paraview --script=" << file.string() << "\n"
               << "  pvpython --force-offscreen-rendering " << file.string()
-              << " --screenshot view.png\n";
+              << " --screenshot view.png   (no display: prefix xvfb-run -a)\n";
     return 0;
   };
 }

@@ -40,3 +40,9 @@ add_test(NAME report COMMAND ${CMAKE_COMMAND} -E env WAP=$<TARGET_FILE:wap> OMP_
 set_tests_properties(cli report PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=1")
 add_test(NAME interruptions COMMAND ${CMAKE_COMMAND} -E env WAP=$<TARGET_FILE:wap>
   bash ${CMAKE_CURRENT_SOURCE_DIR}/kill_test.sh)
+
+# ParaView (pvpython) opens a WAP run, a heave-frame run and two generic runs; skipped (exit 77)
+# where pvpython is missing: .ci/run installs python3-paraview after the build and runs it.
+add_test(NAME paraview COMMAND ${CMAKE_COMMAND} -E env WAP=$<TARGET_FILE:wap> OMP_NUM_THREADS=1
+  bash ${CMAKE_CURRENT_SOURCE_DIR}/paraview_test.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(paraview PROPERTIES SKIP_RETURN_CODE 77)
