@@ -43,6 +43,10 @@ FlowCase read_flow_case(TableReader& root) {
     c.pressure_tolerance = f.number("pressure_tolerance", c.pressure_tolerance, {1e-14, 1e-2});
     c.ib_corrections = static_cast<int>(f.integer("ib_corrections", c.ib_corrections, 0, 10));
     c.solver = f.text("solver", c.solver, {"cartesian", "ogrid"});
+    c.frame = f.text("frame", c.frame, {"inertial", "heave"});
+    if (c.frame == "heave" && c.solver != "cartesian")
+      throw InputError(f.where("frame") + " = 'heave' needs solver = 'cartesian' (the O-grid "
+                                          "always moves with the body)");
     f.finish();
     if (c.nu == 0.0 && std::hypot(c.u_inf, c.v_inf) == 0.0)
       throw InputError(f.where("nu") + " must be > 0 when the free stream is zero");
@@ -223,7 +227,8 @@ void write_flow_case(const FlowCase& c, toml::table& root) {
                                             {"pressure_solver", c.pressure_solver},
                                             {"pressure_tolerance", c.pressure_tolerance},
                                             {"ib_corrections", c.ib_corrections},
-                                            {"solver", c.solver}});
+                                            {"solver", c.solver},
+                                            {"frame", c.frame}});
   if (c.solver == "ogrid")
     root.insert_or_assign(
         "ogrid", toml::table{{"around", c.ogrid.around},

@@ -35,6 +35,10 @@ struct FlowCase {
   // cartesian: the immersed boundary on the stretched grid ([domain], [grid]); ogrid: the
   // body-fitted grid moving with an elliptic body ([ogrid]; foil_flow.h).
   std::string solver = "cartesian";
+  // Cartesian only. inertial: the body moves through the grid; heave: the grid follows the
+  // body's vertical motion y(t) - y0 (the far field then moves at (u_inf, v_inf - y'(t)) and the
+  // forces are corrected for the frame's acceleration, as a WAP run's simulation.frame).
+  std::string frame = "inertial";
   // [ogrid]
   OGridSpec ogrid;
   int ogrid_advection_order = 3; // [ogrid] advection = "upwind3" | "upwind2"

@@ -60,13 +60,33 @@ int run_prescribed(const CaseConfig& c, const std::filesystem::path& out,
   if (!body_fitted)
     check_memory(grid);
   const auto shape = make_shape(fc, c.directory);
+  const bool heave_frame = fc.frame == "heave";
+  if (heave_frame && !shape)
+    throw InputError(c.name + ": flow.frame = 'heave' follows a body: [body] shape is 'none'");
+  if (heave_frame && fc.control_volume)
+    throw InputError(c.name + ": [control_volume] needs flow.frame = 'inertial'");
   if (body_fitted && (fc.control_volume || fc.perturbation > 0))
     throw InputError(c.name + ": [control_volume] and flow.perturbation need flow.solver = "
                               "'cartesian'");
   FlowParams params;
   params.nu = fc.viscosity();
   const Vec2 U{fc.u_inf, fc.v_inf};
-  params.freestream = [U](double) { return U; };
+  // The heave frame follows the body's y(t) - y0: the far field moves at U - (0, y'(t)).
+  if (heave_frame)
+    params.freestream = [U, &fc](double t) {
+      return Vec2{U.x, U.y - prescribed_pose(fc, t).velocity.y};
+    };
+  else
+    params.freestream = [U](double) { return U; };
+  // The body's pose on the grid: in the heave frame without its vertical motion.
+  auto grid_pose = [&](Pose p) {
+    if (heave_frame) {
+      p.position.y = fc.y0;
+      p.velocity.y = 0.0;
+      p.acceleration.y = 0.0;
+    }
+    return p;
+  };
   params.convection = fc.convection == "quick" ? Convection::quick : Convection::central;
   const double u_scale = fc.u_max > 0 ? fc.u_max : 1.5 * std::max(std::hypot(U.x, U.y), 1.0);
   const OGridSpec ospec = make_ogrid_spec(fc);
@@ -96,7 +116,8 @@ int run_prescribed(const CaseConfig& c, const std::filesystem::path& out,
         << " nodes, wall spacing " << ospec.wall_spacing << " (xi), far field " << ospec.far_field;
   else
     log << "grid " << grid.nx() << " x " << grid.ny() << " = " << grid.cells() << " cells, dx_min "
-        << std::min(grid.x.min_width(), grid.y.min_width()) << ", convection " << fc.convection;
+        << std::min(grid.x.min_width(), grid.y.min_width()) << ", convection " << fc.convection
+        << ", " << fc.frame << " frame";
   log << ", dt " << params.dt << ", nu " << params.nu << ", " << thread_count() << " thread(s)\n";
   const auto t_start = std::chrono::steady_clock::now();
   const std::unique_ptr<FoilFlow> flow =
@@ -144,9 +165,21 @@ int run_prescribed(const CaseConfig& c, const std::filesystem::path& out,
     fs::remove_all(d, ec); // a rerun into the same directory starts its series afresh
   fs::remove(out / "fields.pvd", ec);
   fs::remove(out / "body.pvd", ec);
+  // The physical force and moment (about the pivot) for the body at lab pose `pose`.
+  auto body_forces = [&](const Pose& pose) {
+    const Pose g = grid_pose(pose);
+    const Forces f = solver.forces(g);
+    return heave_frame ? in_accelerating_frame(f, *shape, g, {0.0, pose.acceleration.y}) : f;
+  };
   auto output_fields = [&](const Pose& pose) {
-    FieldSnapshot snap = solver.snapshot(shape.get(), pose, crop);
-    const Forces f = solver.forces(pose);
+    const double shift = pose.position.y - fc.y0; // 0 unless in the heave frame
+    CropBox box = crop;
+    box.y0 -= shift;
+    box.y1 -= shift;
+    FieldSnapshot snap = solver.snapshot(shape.get(), grid_pose(pose), box);
+    if (heave_frame)
+      shift_to_lab_frame(snap, shift, pose.velocity.y, pose.acceleration.y);
+    const Forces f = body_forces(pose);
     snap.CD = f.force.x / q;
     snap.CL = f.force.y / q;
     snap.CM = f.moment / (q * fc.reference_length);
@@ -167,7 +200,7 @@ int run_prescribed(const CaseConfig& c, const std::filesystem::path& out,
       output_fields(prescribed_pose(fc, 0.0));
     for (long long n = 0; n < total; ++n) {
       const Pose pose = prescribed_pose(fc, solver.time() + params.dt);
-      const StepStats st = solver.step(pose);
+      const StepStats st = solver.step(grid_pose(pose));
       max_cfl = std::max(max_cfl, st.cfl);
       if (fc.fields_every > 0 && solver.time() >= field_index * fc.fields_every - 0.5 * params.dt)
         output_fields(pose);
@@ -178,7 +211,7 @@ int run_prescribed(const CaseConfig& c, const std::filesystem::path& out,
       }
       if (solver.steps() % fc.every != 0 && n + 1 != total)
         continue;
-      const Forces f = solver.forces(pose);
+      const Forces f = body_forces(pose);
       const double CD = f.force.x / q, CL = f.force.y / q,
                    CM = f.moment / (q * fc.reference_length);
       if (!std::isfinite(CD) || !std::isfinite(CL))
@@ -235,6 +268,7 @@ int run_prescribed(const CaseConfig& c, const std::filesystem::path& out,
     m["message"] = message;
   m["case"] = c.name;
   m["solver"] = fc.solver;
+  m["frame"] = body_fitted ? "body" : fc.frame;
   m["cells"] = solver.cells();
   if (body_fitted) {
     m["nx"] = og->n();                                     // round the body

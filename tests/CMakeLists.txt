@@ -16,6 +16,7 @@ set(WAP_TEST_SOURCES
   test_ogrid.cpp
   test_multigrid.cpp
   test_pitch.cpp
+  test_run_frames.cpp
   test_poisson.cpp
   test_random.cpp
   test_render.cpp
