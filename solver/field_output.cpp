@@ -216,4 +216,23 @@ void write_pvd(const fs::path& file, const std::vector<std::pair<double, std::st
   write_file_atomic(file, s.str());
 }
 
+FieldSeries::FieldSeries(fs::path dir, std::size_t keep) : dir_(std::move(dir)) {
+  if (keep == 0)
+    return;
+  fields_ = read_pvd(dir_ / "fields.pvd");
+  bodies_ = read_pvd(dir_ / "body.pvd");
+  fields_.resize(std::min(fields_.size(), keep));
+  bodies_.resize(std::min(bodies_.size(), keep));
+}
+
+void FieldSeries::add(int index, const FieldSnapshot& s) {
+  write_snapshot(dir_, index, s);
+  char name[32];
+  std::snprintf(name, sizeof name, "%06d", index);
+  fields_.emplace_back(s.t, std::string("fields/") + name + ".vtr");
+  bodies_.emplace_back(s.t, std::string("body/") + name + ".vtp");
+  write_pvd(dir_ / "fields.pvd", fields_);
+  write_pvd(dir_ / "body.pvd", bodies_);
+}
+
 } // namespace wap

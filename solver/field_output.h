@@ -58,4 +58,20 @@ void write_snapshot(const std::filesystem::path& dir, int index, const FieldSnap
 void write_pvd(const std::filesystem::path& file,
                const std::vector<std::pair<double, std::string>>& entries);
 
+// A run's series of field files: fields/NNNNNN.vtr and body/NNNNNN.vtp under `dir`, listed in
+// fields.pvd and body.pvd (both rewritten after every file, so a killed run's collections
+// name only complete files).
+class FieldSeries {
+public:
+  // keep = 0: a new series (the old collections are ignored and overwritten); keep > 0: a
+  // resumed one that continues after the first `keep` entries of the existing collections.
+  FieldSeries(std::filesystem::path dir, std::size_t keep);
+  // Writes the snapshot as file number `index` and adds it to both collections.
+  void add(int index, const FieldSnapshot& s);
+
+private:
+  std::filesystem::path dir_;
+  std::vector<std::pair<double, std::string>> fields_, bodies_;
+};
+
 } // namespace wap

@@ -159,7 +159,7 @@ int run_prescribed(const CaseConfig& c, const std::filesystem::path& out,
   pr.t_end = fc.t_end;
   // Field files at constant simulated-time spacing from t = 0, as WAP runs write them.
   const CropBox crop{fc.fields_x_min, fc.fields_x_max, fc.fields_y_min, fc.fields_y_max};
-  std::vector<std::pair<double, std::string>> field_list, body_list;
+  FieldSeries series(out, 0);
   int field_index = 0;
   for (const fs::path& d : {out / "fields", out / "body"})
     fs::remove_all(d, ec); // a rerun into the same directory starts its series afresh
@@ -186,14 +186,7 @@ int run_prescribed(const CaseConfig& c, const std::filesystem::path& out,
     snap.h = pose.position.y;
     snap.theta = pose.angle;
     snap.CT = -snap.CD;
-    write_snapshot(out, field_index, snap);
-    char name[32];
-    std::snprintf(name, sizeof name, "%06d", field_index);
-    field_list.emplace_back(snap.t, std::string("fields/") + name + ".vtr");
-    body_list.emplace_back(snap.t, std::string("body/") + name + ".vtp");
-    write_pvd(out / "fields.pvd", field_list);
-    write_pvd(out / "body.pvd", body_list);
-    ++field_index;
+    series.add(field_index++, snap);
   };
   try {
     if (fc.fields_every > 0)

@@ -241,13 +241,8 @@ int run_wap(const CaseConfig& c, const fs::path& out, const RunControl& control)
     crop.y0 = -(s.h_max + 1.5);
     crop.y1 = s.h_max + 1.5;
   }
-  std::vector<std::pair<double, std::string>> field_list, body_list;
-  if (control.resume && write_fields) {
-    field_list = read_pvd(out / "fields.pvd");
-    body_list = read_pvd(out / "body.pvd");
-    field_list.resize(std::min<std::size_t>(field_list.size(), r.field_index));
-    body_list.resize(std::min<std::size_t>(body_list.size(), r.field_index));
-  }
+  FieldSeries series(out,
+                     control.resume && write_fields ? static_cast<std::size_t>(r.field_index) : 0);
   auto output_fields = [&](const Pose& pose, const HeaveState& h, const PitchState& q, double CT) {
     // A heave-frame grid holds the lab's crop box shifted by -h; its fields go back to the
     // lab unless the case asks for the moving frame.
@@ -265,16 +260,8 @@ int run_wap(const CaseConfig& c, const fs::path& out, const RunControl& control)
     snap.h = h.h;
     snap.theta = q.theta;
     snap.CT = CT;
-    if (write_fields) {
-      const int k = static_cast<int>(r.field_index);
-      write_snapshot(out, k, snap);
-      char name[32];
-      std::snprintf(name, sizeof name, "%06d", k);
-      field_list.emplace_back(snap.t, std::string("fields/") + name + ".vtr");
-      body_list.emplace_back(snap.t, std::string("body/") + name + ".vtp");
-      write_pvd(out / "fields.pvd", field_list);
-      write_pvd(out / "body.pvd", body_list);
-    }
+    if (write_fields)
+      series.add(static_cast<int>(r.field_index), snap);
     if (control.on_fields)
       control.on_fields(snap);
     ++r.field_index;
