@@ -32,7 +32,8 @@ Action add_paraview(CLI::App& app) {
     std::cout << "wrote " << file.string() << "\n"
               << "  paraview --script=" << file.string() << "\n"
               << "  pvpython --force-offscreen-rendering " << file.string()
-              << " --screenshot view.png   (no display: prefix xvfb-run -a)\n";
+              << " --screenshot view.png\n"
+              << "  (no display: prefix xvfb-run -a -s \"-screen 0 1280x1024x24\")\n";
     return 0;
   };
 }

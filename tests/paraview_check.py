@@ -3,6 +3,7 @@
 # the run's view.py saves a screenshot. Usage: pvpython paraview_check.py RUN KIND OUT.png
 # (KIND: cartesian or ogrid; an O-grid run has no pressure field). Exits non-zero on failure.
 import os
+import re
 import shutil
 import subprocess
 import sys
@@ -80,14 +81,24 @@ if lines.GetNumberOfPoints() > 0:
 view = os.path.join(run, "view.py")
 check(os.path.exists(view), "the run wrote view.py")
 if os.path.exists(view):
-    # Debian's ParaView renders through X only: without a display, a virtual one (xvfb-run).
+    # Debian's ParaView renders through X only: paraview_test.sh starts Xvfb when there is no
+    # display; run alone, this falls back on xvfb-run (24-bit: its default 8-bit screen has no
+    # GLX visual).
     cmd = ["pvpython", "--force-offscreen-rendering", view, "--screenshot", shot,
            "--size", "960", "540"]
     if not os.environ.get("DISPLAY") and shutil.which("xvfb-run"):
-        cmd = ["xvfb-run", "-a"] + cmd
+        cmd = ["xvfb-run", "-a", "-s", "-screen 0 1280x1024x24"] + cmd
     r = subprocess.run(cmd, capture_output=True, text=True)
+    if r.returncode != 0 and "bad X server connection" in r.stderr:
+        # the virtual X server refused a connection (seen under load, one call in a few):
+        # an environment fault, not the script's; said, and tried once more
+        print("note  the X server refused pvpython's connection; trying once more")
+        r = subprocess.run(cmd, capture_output=True, text=True)
     check(r.returncode == 0 and os.path.exists(shot),
-          "view.py --screenshot %s (rc %d) %s" % (shot, r.returncode, r.stderr[-400:]))
+          "view.py --screenshot %s (rc %d)" % (shot, r.returncode))
+    if r.returncode != 0:  # ParaView's own messages, without its stack trace
+        frame = re.compile(r"^\s*\d+\s+0x")
+        print("\n".join(l for l in r.stderr.splitlines() if not frame.match(l))[-2000:])
     if os.path.exists(shot):
         from paraview.vtk.vtkIOImage import vtkPNGReader
         png = vtkPNGReader()

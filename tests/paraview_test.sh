@@ -4,7 +4,7 @@
 # the Cartesian grid, the prescribed foil on the O-grid) are opened in pvpython, every time
 # step and array checked, a Stream Tracer run on `velocity`, and each run's view.py saves a
 # screenshot. Needs pvpython (Debian: python3-paraview, which conflicts with libvtk9-dev's
-# python3-vtk9: .ci/run installs it after the build) and, with no display, xvfb-run (Debian's
+# python3-vtk9: .ci/run installs it after the build) and, with no display, Xvfb (Debian's
 # ParaView renders through X only). Without pvpython: skipped, said loudly (exit 77, which
 # ctest reports as skipped).
 # Usage: WAP=build/wap [WAP_ARTEFACTS=dir] paraview_test.sh SOURCE_DIR
@@ -17,8 +17,20 @@ if ! command -v pvpython > /dev/null; then
   exit 77
 fi
 work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
+xvfb_pid=
+trap '[ -n "$xvfb_pid" ] && kill "$xvfb_pid" 2> /dev/null; rm -rf "$work"' EXIT
 cd "$work"
+# Debian's ParaView renders through X only. With no display, one virtual X server (24-bit: the
+# default 8-bit screen has no GLX visual) for the whole test, up before pvpython starts
+# (xvfb-run per call raced: "bad X server connection" one time in three).
+if [ -z "${DISPLAY:-}" ] && command -v Xvfb > /dev/null; then
+  for n in $(seq 90 140); do [ -e "/tmp/.X11-unix/X$n" ] || [ -e "/tmp/.X$n-lock" ] || break; done
+  Xvfb ":$n" -screen 0 1280x1024x24 -nolisten tcp > "$work/xvfb.log" 2>&1 &
+  xvfb_pid=$!
+  for _ in $(seq 100); do [ -e "/tmp/.X11-unix/X$n" ] && break; sleep 0.1; done
+  [ -e "/tmp/.X11-unix/X$n" ] || { echo "Xvfb did not start:"; cat "$work/xvfb.log"; exit 1; }
+  export DISPLAY=":$n"
+fi
 cat > wap.toml <<'TOML'
 name = "SS2_paraview"
 [sea_state]
