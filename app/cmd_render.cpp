@@ -7,6 +7,7 @@
 #include "field_reader.h"
 #include "frame_labels.h"
 #include "movie.h"
+#include "paraview_view.h"
 
 #include <algorithm>
 #include <chrono>
@@ -76,6 +77,7 @@ Action add_render(CLI::App& app) {
       } catch (const InputError&) {
       }
     }
+    require_fields(run);
     const auto entries = render::list_fields(run);
     render::SceneOptions so;
     so.width = o->width;

@@ -34,7 +34,15 @@ double default_vorticity_range(const fs::path& run) {
   return run_title(run).rfind("SS3", 0) == 0 ? 50.0 : 20.0;
 }
 
+void require_fields(const fs::path& run) {
+  if (!fs::exists(run / "fields.pvd"))
+    throw InputError(run.string() +
+                     " has no fields (fields.pvd): a generic run writes them unless "
+                     "[output] fields_every = 0; a WAP run needs simulation.fields_every > 0");
+}
+
 fs::path write_paraview_view(const fs::path& run, double range) {
+  require_fields(run);
   const auto entries = render::list_fields(run);
   const render::LoadedFrame first = render::load_frame(entries.front());
   std::string title = run_title(run);

@@ -80,6 +80,23 @@ check "compare: the reference against itself (mean C_T 0.1650, no difference)" $
 printf 't,CT\n1,0.5\n2,oops\n' > "$tmp/h.csv"
 bad "h.csv:3: column 'CT' is not a finite number" compare "$tmp/h.csv" "$ref"
 
+# A generic run writes fields by default (t_end / 50 apart) and its ParaView view; wap render
+# turns them into frames, a snapshot strip and a movie; wap paraview rewrites the view.
+sed -e 's/^t_end = 150.0/t_end = 1.0/' -e 's/^average_from = 100.0/average_from = 0.0/' \
+  -e 's/^dx = 0.05/dx = 0.1/' "$src/cases/validation/cylinder_re100.toml" > "$tmp/cyl.toml"
+"$WAP" run "$tmp/cyl.toml" --out "$tmp/cyl" > /dev/null 2>&1; check "generic run exit 0" $?
+n=$(ls "$tmp/cyl/fields" 2> /dev/null | wc -l)
+[ "$n" -eq 51 ] && [ -f "$tmp/cyl/fields.pvd" ] && [ -f "$tmp/cyl/body.pvd" ]
+check "generic run wrote 51 field files and both collections ($n)" $?
+grep -q '^RANGE = 20$' "$tmp/cyl/view.py"; check "generic run wrote view.py (range 20)" $?
+"$WAP" render "$tmp/cyl" --snapshots 3 --width 320 --height 180 > /dev/null 2>&1
+check "render of a generic run exit 0" $?
+[ "$(ls "$tmp/cyl/frames" | wc -l)" -eq 51 ] && [ -s "$tmp/cyl/snapshots.png" ] && [ -s "$tmp/cyl/movie.mp4" ]
+check "render of a generic run: 51 frames, snapshots.png, movie.mp4" $?
+"$WAP" paraview "$tmp/cyl" --range 50 > /dev/null && grep -q '^RANGE = 50$' "$tmp/cyl/view.py"
+check "wap paraview --range 50 rewrites view.py" $?
+bad "fields.pvd" paraview "$tmp"
+
 "$WAP" --help > /dev/null; check "wap --help exit 0" $?
 "$WAP" sea-state --help | grep -q "hs-wind"; check "sea-state --help lists --hs-wind" $?
 
