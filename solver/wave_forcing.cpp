@@ -29,8 +29,12 @@ WaveConfig read_wave_config(TableReader& s, TableReader& w) {
       w.integer("seed", static_cast<long long>(c.seed), 0, std::numeric_limits<long long>::max()));
   c.realization = static_cast<int>(w.integer("realization", c.realization, 1, 1000000));
   c.ramp_time = w.number("ramp_time", c.ramp_time, {0.0, 1e6});
-  if (c.f_cut / c.df > 1e5)
-    throw InputError(w.where("f_cut") + ": f_cut / df gives more than 1e5 bins");
+  // The paper's discretisation has 35 bins; 1e4 keeps the integrated bin energies (a Simpson
+  // rule per bin) well under a second, also in the sanitised fuzz build, which timed out
+  // (> 10 s) on 65 000 bins.
+  if (c.f_cut / c.df > 1e4)
+    throw InputError(w.where("f_cut") + ": f_cut / df gives more than 10 000 bins (the paper "
+                                        "has 35); raise df or lower f_cut");
   if (c.f_cut < c.df)
     throw InputError(w.where("f_cut") + " must be >= waves.df (at least one bin)");
   w.finish();
