@@ -48,6 +48,12 @@ double ogrid_stable_dt(const OGrid& g, double nu, double u_max, double cfl) {
   return std::min(cfl / rate, 0.8 / diff);
 }
 
+double ogrid_ab2_cfl_limit(int advection_order) {
+  // From a scan of the AB2 amplification factor over the symbols of the two stencils below
+  // (wavenumbers 0..pi in both directions, every split of the CFL number between them).
+  return advection_order == 2 ? 0.25 : 0.58;
+}
+
 OGridFlow::OGridFlow(const OGridSpec& spec, OGridFlowParams params, const Pose& initial)
     : grid_(spec), params_(std::move(params)), poisson_(grid_) {
   if (!(params_.nu > 0) || !(params_.dt > 0))
@@ -282,10 +288,14 @@ Pose between(const Pose& a, const Pose& b, double f) {
 StepStats OGridFlow::advance(const Pose& target) {
   const double dt = params_.dt;
   double rate = rhs(r_);
-  // Substeps: the smallest power of two that keeps the advective CFL number at or below
-  // target_cfl (the nose's suction peak can run at several times the free stream).
+  // Substeps: the smallest power of two that keeps the advective CFL number at or below the
+  // target (the nose's suction peak can run at several times the free stream), which stays
+  // inside the scheme's stability limit: second-order upwinding at the default 0.4 grew a
+  // grid-scale mode wherever the flow was fast (sixth session's upwind2 runs).
+  const double cfl_target =
+      std::min(params_.target_cfl, 0.7 * ogrid_ab2_cfl_limit(params_.advection_order));
   int level = 0;
-  while (level < kLevels - 1 && rate * dt / (1 << level) > params_.target_cfl)
+  while (level < kLevels - 1 && rate * dt / (1 << level) > cfl_target)
     ++level;
   const int substeps = 1 << level;
   const double dt_in = dt / substeps;

@@ -43,7 +43,9 @@ struct OGridFlowParams {
   double nu = 1e-4;
   double dt = 1e-4;
   double max_cfl = 1.0;    // a substep above this is divergence
-  double target_cfl = 0.4; // substeps (2, 4 or 8) when a step of dt would exceed this
+  // Substeps (2, 4, ... 32) when a step of dt would exceed this CFL number, or 0.7 of the
+  // stability limit of Adams-Bashforth 2 with the chosen upwinding, whichever is lower.
+  double target_cfl = 0.4;
   // Upwinding of the advective term: 3 (third order, the default) or 2 (second order, the
   // more dissipative scheme; for sensitivity studies of the vortex dynamics).
   int advection_order = 3;
@@ -53,6 +55,12 @@ struct OGridFlowParams {
 // The largest stable step for speeds up to u_max: convective CFL `cfl` on the smallest
 // cell along the wall, and 0.8 of AB2's limit for the explicit diffusion along the wall.
 double ogrid_stable_dt(const OGrid& g, double nu, double u_max, double cfl);
+
+// The largest CFL number (summed over both index directions) at which Adams-Bashforth 2 with
+// upwinding of `advection_order` is stable (von Neumann, every wavenumber pair): 0.58 for
+// third order, 0.25 for second order (its k = pi mode is -4 CFL on the real axis, where AB2
+// stops at -1). Above it the grid-scale mode grows: 27 % per step at 0.3 with second order.
+double ogrid_ab2_cfl_limit(int advection_order);
 
 class OGridFlow {
 public:
@@ -104,7 +112,7 @@ private:
     int support = 1; // the last line where G is not negligible
     Eigen::PartialPivLU<Eigen::MatrixXd> wall_lu;
   };
-  static constexpr int kLevels = 4;
+  static constexpr int kLevels = 6;
   const Implicit& implicit(int level);
   void substep(const Implicit& op, double dt);
   void solve_wall(const Implicit& op, const Pose& pose);

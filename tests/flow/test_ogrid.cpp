@@ -10,6 +10,7 @@
 #include "vortex.h"
 
 #include <cmath>
+#include <complex>
 #include <cstdio>
 #include <filesystem>
 #include <gtest/gtest.h>
@@ -184,6 +185,53 @@ TEST(OGridFlow, SymmetricFoilHasNoLiftAndADrag) {
   OGridFlowParams bad;
   bad.advection_order = 1;
   EXPECT_THROW(OGridFlow(coarse_spec(), bad, Pose{}), std::invalid_argument);
+}
+
+// The stated stability limits against the amplification factor of AB2 on the two stencils'
+// symbols (the stencils as ogrid_flow.cpp writes them), over every wavenumber pair and split
+// of the CFL number between the two directions: stable just below, unstable just above.
+TEST(OGridFlow, AdamsBashforthLimitsOfTheUpwindSchemes) {
+  using C = std::complex<double>;
+  auto symbol = [](int order, double k) {
+    const C e1 = std::exp(C(0, -k)), e2 = std::exp(C(0, -2 * k)), f1 = std::exp(C(0, k));
+    return order == 3 ? (e2 - 6.0 * e1 + 3.0 + 2.0 * f1) / 6.0 : 0.5 * (3.0 - 4.0 * e1 + e2);
+  };
+  auto worst_growth = [&](int order, double cfl) {
+    double g = 0.0;
+    for (int a = 0; a <= 48; ++a)
+      for (int b = 0; b <= 48; ++b)
+        for (int s = 0; s <= 10; ++s) {
+          const double k1 = std::numbers::pi * a / 48, k2 = std::numbers::pi * b / 48;
+          const double f = s / 10.0;
+          const C z = -cfl * (f * symbol(order, k1) + (1 - f) * symbol(order, k2));
+          // g^2 - (1 + 3/2 z) g + z/2 = 0
+          const C B = -(1.0 + 1.5 * z), D = std::sqrt(B * B - 2.0 * z);
+          g = std::max({g, std::abs((-B + D) / 2.0), std::abs((-B - D) / 2.0)});
+        }
+    return g;
+  };
+  for (int order : {2, 3}) {
+    const double lim = ogrid_ab2_cfl_limit(order);
+    EXPECT_LE(worst_growth(order, 0.99 * lim), 1.0 + 1e-9) << "order " << order;
+    EXPECT_GT(worst_growth(order, 1.05 * lim), 1.0 + 1e-4) << "order " << order;
+  }
+}
+
+// A step whose CFL number would pass the scheme's limit is cut into substeps that stay inside
+// it: second-order upwinding with a step set for CFL 0.4 (the shipped cases' setting).
+TEST(OGridFlow, SubstepsStayInsideTheSchemesStabilityLimit) {
+  for (int order : {2, 3}) {
+    OGridFlowParams p;
+    p.nu = 1e-4;
+    p.advection_order = order;
+    p.dt = ogrid_stable_dt(OGrid(coarse_spec()), p.nu, 1.0, 0.4);
+    OGridFlow f(coarse_spec(), p, heave_pitch(0));
+    double worst = 0.0;
+    for (int k = 0; k < 60; ++k)
+      worst = std::max(worst, f.step(heave_pitch(f.time() + p.dt)).cfl);
+    EXPECT_LE(worst, 0.7 * ogrid_ab2_cfl_limit(order) + 1e-12) << "order " << order;
+    EXPECT_GT(worst, 0.3 * ogrid_ab2_cfl_limit(order)) << "order " << order; // substeps were needed
+  }
 }
 
 TEST(OGridFlow, SavedStateContinuesBitForBit) {
