@@ -1,5 +1,7 @@
 #include "chart_svg.h"
 
+#include "atomic_file.h"
+#include "markup.h"
 #include "shell.h"
 
 #include <algorithm>
@@ -16,28 +18,6 @@
 namespace wap::render {
 
 namespace {
-
-std::string xml_escape(const std::string& s) {
-  std::string o;
-  for (char c : s)
-    switch (c) {
-    case '&':
-      o += "&amp;";
-      break;
-    case '<':
-      o += "&lt;";
-      break;
-    case '>':
-      o += "&gt;";
-      break;
-    case '"':
-      o += "&quot;";
-      break;
-    default:
-      o += c;
-    }
-  return o;
-}
 
 std::string num(double v) {
   char b[32];
@@ -387,14 +367,7 @@ std::string panels_svg(const std::vector<FigureSpec>& panels, int columns, const
 
 void write_figure_svg(const FigureSpec& f, const VectorSize& size,
                       const std::filesystem::path& svg) {
-  const std::filesystem::path tmp = svg.string() + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary);
-    out << figure_svg(f, size);
-    if (!out)
-      throw std::runtime_error("cannot write " + svg.string());
-  }
-  std::filesystem::rename(tmp, svg);
+  write_file_atomic(svg, figure_svg(f, size));
 }
 
 namespace {

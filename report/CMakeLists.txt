@@ -11,3 +11,5 @@ add_library(wap_report STATIC page_template.cpp report.cpp)
 target_include_directories(wap_report PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_include_directories(wap_report PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
 target_link_libraries(wap_report PUBLIC wap_render nlohmann_json::nlohmann_json)
+# write_file_atomic from solver/core (no solver types).
+target_link_libraries(wap_report PRIVATE wap_core)

@@ -1,7 +1,9 @@
 #include "report.h"
 
+#include "atomic_file.h"
 #include "chart.h"
 #include "chart_svg.h"
+#include "markup.h"
 #include "page_template.h"
 
 #include <algorithm>
@@ -59,23 +61,12 @@ double num(const std::map<std::string, std::string>& r, const std::string& k) {
 }
 
 std::string esc(const std::string& s) {
-  std::string o;
-  for (char c : s)
-    o += c == '<' ? "&lt;" : c == '>' ? "&gt;" : c == '&' ? "&amp;" : std::string(1, c);
-  return o;
+  return render::xml_escape(s);
 }
 
 // Whole or not at all: written beside the target, then renamed over it.
 void write_text(const fs::path& p, const std::string& s) {
-  const fs::path tmp = p.string() + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary);
-    out << s;
-    out.flush();
-    if (!out)
-      throw std::runtime_error("cannot write " + p.string() + " (disk full or not writable?)");
-  }
-  fs::rename(tmp, p);
+  write_file_atomic(p, s);
 }
 
 struct Row {
