@@ -22,16 +22,15 @@ struct FigureOptions {
 };
 
 double font_pt(const std::string& text) {
-  std::size_t used = 0;
   double v = 0;
   try {
-    v = std::stod(text, &used);
-  } catch (const std::exception&) {
-    used = 0;
+    v = render::to_pt(text);
+  } catch (const std::invalid_argument&) {
+    v = 0;
   }
-  const std::string unit = text.substr(used);
-  if (used == 0 || (!unit.empty() && unit != "pt") || !(v >= 4 && v <= 30))
-    throw InputError("--font-size '" + text + "': a size in pt in [4, 30], e.g. 8pt");
+  if (!(v >= 4 && v <= 30))
+    throw InputError("--font-size '" + text +
+                     "': a size in [4, 30] pt, e.g. 8pt (or in mm, cm, in)");
   return v;
 }
 

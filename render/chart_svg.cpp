@@ -408,7 +408,7 @@ void write_figure_pdf(const FigureSpec& f, const VectorSize& size,
   std::filesystem::remove(svg);
 }
 
-double parse_length_pt(const std::string& text) {
+double to_pt(const std::string& text) {
   const auto bad = [&] {
     return std::invalid_argument("'" + text +
                                  "' is not a length: a positive number with in, mm, cm or pt "
@@ -433,7 +433,11 @@ double parse_length_pt(const std::string& text) {
     scale = 72 / 2.54;
   if (scale == 0 || !(v > 0) || !std::isfinite(v))
     throw bad();
-  const double pt = v * scale;
+  return v * scale;
+}
+
+double parse_length_pt(const std::string& text) {
+  const double pt = to_pt(text);
   if (pt < 36 || pt > 2000)
     throw std::invalid_argument("'" + text + "' is outside [0.5in, 27.7in] (36 to 2000 pt)");
   return pt;

@@ -38,6 +38,10 @@ void svg_to_pdf(const std::filesystem::path& svg, const std::filesystem::path& p
 // An SVG file to a PNG at `dpi` (rsvg-convert).
 void svg_to_png(const std::filesystem::path& svg, const std::filesystem::path& png, double dpi);
 
+// A length ("3.5in", "89mm", "8.9cm", "8pt", "8") in pt; throws std::invalid_argument naming
+// the value and the units allowed.
+double to_pt(const std::string& text);
+
 // Parses a length for --width/--height ("3.5in", "89mm", "8.9cm", "252pt", "252") into pt;
 // throws std::invalid_argument naming the value and the units allowed.
 double parse_length_pt(const std::string& text);

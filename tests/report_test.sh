@@ -110,6 +110,7 @@ done
 [ $allfig -eq 0 ]; check "every figure of the study through wap figure as SVG and PDF" $?
 "$WAP" figure nope "$tmp/s" > /dev/null 2>&1; [ $? -eq 2 ]; check "unknown figure: exit 2" $?
 "$WAP" figure stw_ct "$tmp/s" --width 3.5inch > /dev/null 2>&1; [ $? -eq 2 ]; check "bad width: exit 2" $?
+"$WAP" figure stw_ct "$tmp/s" --font-size 80pt > /dev/null 2>&1; [ $? -eq 2 ]; check "font size out of range: exit 2" $?
 [ ! -e stw_ct.pdf ]; check "nothing written on bad input" $?
 
 if [ "$browser" = "--browser" ]; then

@@ -163,4 +163,8 @@ TEST(ChartSvg, LengthsParseWithUnitsAndRefuseNonsense) {
   EXPECT_DOUBLE_EQ(parse_length_pt("300"), 300);
   for (const char* bad : {"", "in", "3.5 inch", "-3in", "0in", "nanin", "1e9in", "0.1in", "3.5px"})
     EXPECT_THROW(parse_length_pt(bad), std::invalid_argument) << bad;
+  // The same syntax without the figure-size range (font sizes use it).
+  EXPECT_DOUBLE_EQ(to_pt("8pt"), 8);
+  EXPECT_NEAR(to_pt("3mm"), 8.504, 0.001);
+  EXPECT_THROW(to_pt("8px"), std::invalid_argument);
 }
