@@ -60,15 +60,6 @@ double num(const std::map<std::string, std::string>& r, const std::string& k) {
   }
 }
 
-std::string esc(const std::string& s) {
-  return render::xml_escape(s);
-}
-
-// Whole or not at all: written beside the target, then renamed over it.
-void write_text(const fs::path& p, const std::string& s) {
-  write_file_atomic(p, s);
-}
-
 struct Row {
   std::string id, ss, forcing, status;
   double St_w, f_ratio, K, CT, theta0, lambda_E;
@@ -120,11 +111,11 @@ public:
   void raster(const std::string&, const fs::path& source, const std::string& png) override {
     copy(source, out_ / png);
     const std::string stem = png.substr(0, png.size() - 4);
-    write_text(out_ / (stem + ".svg"), render::raster_svg(out_ / png, 504));
+    write_file_atomic(out_ / (stem + ".svg"), render::raster_svg(out_ / png, 504));
     pdf(out_ / (stem + ".svg"), out_ / (stem + ".pdf"));
   }
   void text(const fs::path& file, const std::string& content) override {
-    write_text(file, content);
+    write_file_atomic(file, content);
   }
   void copy(const fs::path& from, const fs::path& to) override {
     fs::copy_file(from, to, fs::copy_options::overwrite_existing);
@@ -527,8 +518,9 @@ static fs::path build_report(const fs::path& dir, const ReportOptions& o, Report
         continue;
       const double kstar =
           bk * d.density_kg_m3 * d.speed_m_s * d.speed_m_s * d.chord_m * d.chord_m * d.span_m / 2;
-      t << "<tr><td>" << esc(ss) << "</td><td>" << fmt(st) << "</td><td>" << fmt(bf) << "</td><td>"
-        << fmt(best) << "</td><td>" << fmt(bk, 4) << "</td><td>" << fmt(kstar, 4) << "</td></tr>\n";
+      t << "<tr><td>" << render::xml_escape(ss) << "</td><td>" << fmt(st) << "</td><td>" << fmt(bf)
+        << "</td><td>" << fmt(best) << "</td><td>" << fmt(bk, 4) << "</td><td>" << fmt(kstar, 4)
+        << "</td></tr>\n";
       csv << ss << "," << st << "," << bf << "," << best << "," << bk << "," << kstar << "\n";
     }
     t << "</table><p>Data: <a href=\"design.csv\">design.csv</a>.</p>\n";
@@ -557,9 +549,9 @@ static fs::path build_report(const fs::path& dir, const ReportOptions& o, Report
                                : "–";
     const std::string wall =
         m.contains("performance") ? fmt(m["performance"]["wall_s"].get<double>(), 4) : "–";
-    facts << "<tr><td>" << esc(r.id) << "</td><td>" << esc(r.status) << "</td><td>"
-          << (m.contains("preset") ? m["preset"].get<std::string>() : "–") << "</td><td>" << grid
-          << "</td><td>" << g("dx") << "</td><td>"
+    facts << "<tr><td>" << render::xml_escape(r.id) << "</td><td>" << render::xml_escape(r.status)
+          << "</td><td>" << (m.contains("preset") ? m["preset"].get<std::string>() : "–")
+          << "</td><td>" << grid << "</td><td>" << g("dx") << "</td><td>"
           << (m.contains("dt") ? fmt(m["dt"].get<double>(), 3) : "–") << "</td><td>" << g("steps")
           << "</td><td>" << it << "</td><td>" << g("n_cycles") << "</td><td>" << fmt(r.CT)
           << "</td><td>" << fmt(r.theta0) << "</td><td>" << wall << "</td></tr>\n";
@@ -567,13 +559,13 @@ static fs::path build_report(const fs::path& dir, const ReportOptions& o, Report
       for (const auto& w : m["warnings"])
         warnings.push_back(r.id + ": " + w.get<std::string>());
   }
-  facts << "</table>\n<p>wap " << esc(o.version)
+  facts << "</table>\n<p>wap " << render::xml_escape(o.version)
         << ". Each case's resolved recipe is runs/&lt;case&gt;/case.toml.</p>\n";
   warnings.insert(warnings.end(), sink.notes.begin(), sink.notes.end());
   if (!warnings.empty()) {
     facts << "<h3>Warnings</h3><ul>\n";
     for (const auto& w : warnings)
-      facts << "<li>" << esc(w) << "</li>\n";
+      facts << "<li>" << render::xml_escape(w) << "</li>\n";
     facts << "</ul>\n";
   }
 
@@ -582,7 +574,7 @@ static fs::path build_report(const fs::path& dir, const ReportOptions& o, Report
           << " sea states). All quantities non-dimensional (C, U, C/U) unless stated. Figures "
              "are named by their label in the paper's source.</p>\n"
           << body.str() << facts.str();
-  const std::string html = report_page(esc(dir.filename().string()), content.str());
+  const std::string html = report_page(render::xml_escape(dir.filename().string()), content.str());
   sink.text(out / "index.html", html);
   return out / "index.html";
 }
@@ -684,11 +676,11 @@ void write_study_figure(const StudyFigure& f, const std::string& format,
                           : f.panels.size() == 1 ? render::figure_svg(f.panels.front(), size)
                                                  : render::panels_svg(f.panels, f.columns, size);
   if (format == "svg") {
-    write_text(out, svg);
+    write_file_atomic(out, svg);
     return;
   }
   const fs::path tmp = out.string() + ".tmp.svg";
-  write_text(tmp, svg);
+  write_file_atomic(tmp, svg);
   try {
     if (format == "pdf")
       render::svg_to_pdf(tmp, out);

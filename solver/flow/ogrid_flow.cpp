@@ -60,6 +60,7 @@ OGridFlow::OGridFlow(const OGridSpec& spec, OGridFlowParams params, const Pose& 
     throw std::invalid_argument("O-grid flow: nu and dt must be positive");
   if (params_.advection_order != 2 && params_.advection_order != 3)
     throw std::invalid_argument("O-grid flow: advection_order must be 2 or 3");
+  substep_cfl_ = std::min(params_.target_cfl, 0.7 * ogrid_ab2_cfl_limit(params_.advection_order));
   const int nodes = grid_.nodes(), n = grid_.n();
   omega_.assign(nodes, 0.0);
   omega_p_.assign(nodes, 0.0);
@@ -292,10 +293,8 @@ StepStats OGridFlow::advance(const Pose& target) {
   // target (the nose's suction peak can run at several times the free stream), which stays
   // inside the scheme's stability limit: second-order upwinding at the default 0.4 grew a
   // grid-scale mode wherever the flow was fast (sixth session's upwind2 runs).
-  const double cfl_target =
-      std::min(params_.target_cfl, 0.7 * ogrid_ab2_cfl_limit(params_.advection_order));
   int level = 0;
-  while (level < kLevels - 1 && rate * dt / (1 << level) > cfl_target)
+  while (level < kLevels - 1 && rate * dt / (1 << level) > substep_cfl_)
     ++level;
   const int substeps = 1 << level;
   const double dt_in = dt / substeps;

@@ -42,7 +42,7 @@ namespace wap {
 struct OGridFlowParams {
   double nu = 1e-4;
   double dt = 1e-4;
-  double max_cfl = 1.0;    // a substep above this is divergence
+  double max_cfl = 1.0; // a substep above this is divergence
   // Substeps (2, 4, ... 32) when a step of dt would exceed this CFL number, or 0.7 of the
   // stability limit of Adams-Bashforth 2 with the chosen upwinding, whichever is lower.
   double target_cfl = 0.4;
@@ -138,6 +138,7 @@ private:
   Eigen::VectorXd wall_rhs_, wall_z_;
   OGridPoisson::Spectrum spectrum_, correction_;
   std::vector<double> near_wall_; // lines 1 and 2 of the particular streamfunction
+  double substep_cfl_ = 0.4;      // target_cfl within 0.7 of the scheme's AB2 limit
   int level_ = 0;                 // substep level of the last step (set_pose solves its wall)
   double dt_prev_ = 0.0;          // the last substep's length (variable-step AB2)
   std::vector<char> outflow_;     // far-field nodes where the flow leaves
