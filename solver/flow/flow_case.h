@@ -42,7 +42,9 @@ struct FlowCase {
   std::string frame = "inertial";
   // [ogrid]
   OGridSpec ogrid;
-  int ogrid_advection_order = 3; // [ogrid] advection = "upwind3" | "upwind2"
+  // [ogrid] advection = "upwind3" | "upwind2" sets both directions; advection_across (xi) and
+  // advection_along (eta) override one each.
+  int ogrid_advection_across = 3, ogrid_advection_along = 3;
   double ogrid_sample_dx = 0.01; // spacing of the field snapshots sampled from the O-grid
   // [domain]
   double x_min = -10, x_max = 20, y_min = -10, y_max = 10;

@@ -54,13 +54,27 @@ double ogrid_ab2_cfl_limit(int advection_order) {
   return advection_order == 2 ? 0.25 : 0.58;
 }
 
+double ogrid_ab2_cfl_limit(const OGridFlowParams& p) {
+  return std::min(ogrid_ab2_cfl_limit(p.advection_across), ogrid_ab2_cfl_limit(p.advection_along));
+}
+
+std::string ogrid_advection_name(const OGridFlowParams& p) {
+  auto name = [](int order) {
+    return order == 2 ? std::string("upwind2") : std::string("upwind3");
+  };
+  if (p.advection_across == p.advection_along)
+    return name(p.advection_across);
+  return name(p.advection_across) + "-across/" + name(p.advection_along) + "-along";
+}
+
 OGridFlow::OGridFlow(const OGridSpec& spec, OGridFlowParams params, const Pose& initial)
     : grid_(spec), params_(std::move(params)), poisson_(grid_) {
   if (!(params_.nu > 0) || !(params_.dt > 0))
     throw std::invalid_argument("O-grid flow: nu and dt must be positive");
-  if (params_.advection_order != 2 && params_.advection_order != 3)
-    throw std::invalid_argument("O-grid flow: advection_order must be 2 or 3");
-  substep_cfl_ = std::min(params_.target_cfl, 0.7 * ogrid_ab2_cfl_limit(params_.advection_order));
+  for (int order : {params_.advection_across, params_.advection_along})
+    if (order != 2 && order != 3)
+      throw std::invalid_argument("O-grid flow: the advection orders must be 2 or 3");
+  substep_cfl_ = std::min(params_.target_cfl, 0.7 * ogrid_ab2_cfl_limit(params_));
   const int nodes = grid_.nodes(), n = grid_.n();
   omega_.assign(nodes, 0.0);
   omega_p_.assign(nodes, 0.0);
@@ -228,8 +242,8 @@ void OGridFlow::start_impulsively(const Pose& pose) {
 double OGridFlow::rhs(std::vector<double>& r) const {
   const int n = grid_.n(), m = grid_.m();
   const double de = grid_.d_eta(), ide2 = 1.0 / (de * de), nu = params_.nu;
-  // One loop per scheme (a functor type each, so the stencil is inlined).
-  auto sweep = [&](auto upwind) {
+  // One loop per pair of schemes (a functor type each, so the stencils are inlined).
+  auto sweep = [&](auto across, auto along) {
     double cfl = 0.0;
 #pragma omp parallel for reduction(max : cfl) schedule(static)
     for (int j = 1; j < m; ++j) {
@@ -251,17 +265,20 @@ double OGridFlow::rhs(std::vector<double>& r) const {
         else if (j == m - 1 && Uz < 0)
           dz = w[i + n] - w[i];
         else
-          dz = upwind(Uz, j >= 2 ? w[i - 2 * n] : 0.0, w[i - n], w[i], w[i + n],
+          dz = across(Uz, j >= 2 ? w[i - 2 * n] : 0.0, w[i - n], w[i], w[i + n],
                       j <= m - 2 ? w[i + 2 * n] : 0.0);
-        const double de_w = upwind(Ue, w[im2], w[im], w[i], w[ip], w[ip2]) / de;
-        const double along = (w[ip] - 2.0 * w[i] + w[im]) * ide2;
-        r[k] = -(Uz * dz + Ue * de_w) + nu * ih2 * along;
+        const double de_w = along(Ue, w[im2], w[im], w[i], w[ip], w[ip2]) / de;
+        const double d2_eta = (w[ip] - 2.0 * w[i] + w[im]) * ide2;
+        r[k] = -(Uz * dz + Ue * de_w) + nu * ih2 * d2_eta;
         cfl = std::max(cfl, std::abs(Uz) + std::abs(Ue) / de);
       }
     }
     return cfl;
   };
-  return params_.advection_order == 2 ? sweep(Upwind2{}) : sweep(Upwind3{});
+  const bool across2 = params_.advection_across == 2, along2 = params_.advection_along == 2;
+  if (across2)
+    return along2 ? sweep(Upwind2{}, Upwind2{}) : sweep(Upwind2{}, Upwind3{});
+  return along2 ? sweep(Upwind3{}, Upwind2{}) : sweep(Upwind3{}, Upwind3{});
 }
 
 StepStats OGridFlow::step(const Pose& pose) {

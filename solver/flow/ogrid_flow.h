@@ -18,7 +18,8 @@
 //     impulsive start). psi_b is set by the pressure being single-valued round the body: the
 //     tangential momentum balance at the wall, dp/ds = -a_wall . s + nu d(omega)/dn,
 //     integrated round the wall must vanish.
-// Time: Adams-Bashforth 2 for advection (third-order upwind in both index directions) and
+// Time: Adams-Bashforth 2 for advection (upwinded in each index direction, third order by
+// default) and
 // the diffusion along the wall; the diffusion across (the stiff direction, cells of 1e-4 C at
 // the nose) Crank-Nicolson, with the wall vorticity at the new time solved together with it
 // by an influence matrix (the no-slip wall vorticity at every wall node, and psi_b): one
@@ -35,6 +36,7 @@
 #include <array>
 #include <functional>
 #include <memory>
+#include <string>
 #include <vector>
 
 namespace wap {
@@ -46,9 +48,10 @@ struct OGridFlowParams {
   // Substeps (2, 4, ... 32) when a step of dt would exceed this CFL number, or 0.7 of the
   // stability limit of Adams-Bashforth 2 with the chosen upwinding, whichever is lower.
   double target_cfl = 0.4;
-  // Upwinding of the advective term: 3 (third order, the default) or 2 (second order, the
-  // more dissipative scheme; for sensitivity studies of the vortex dynamics).
-  int advection_order = 3;
+  // Upwinding of the advective term in each index direction: across the wall (xi) and along
+  // it (eta); 3 (third order, the default) or 2 (second order, more dissipative).
+  int advection_across = 3;
+  int advection_along = 3;
   std::function<Vec2(double)> freestream = [](double) { return Vec2{1.0, 0.0}; };
 };
 
@@ -60,7 +63,14 @@ double ogrid_stable_dt(const OGrid& g, double nu, double u_max, double cfl);
 // upwinding of `advection_order` is stable (von Neumann, every wavenumber pair): 0.58 for
 // third order, 0.25 for second order (its k = pi mode is -4 CFL on the real axis, where AB2
 // stops at -1). Above it the grid-scale mode grows: 27 % per step at 0.3 with second order.
+// With different orders in the two directions the limit is the lower one (the worst split
+// puts all of the CFL number on that direction).
 double ogrid_ab2_cfl_limit(int advection_order);
+double ogrid_ab2_cfl_limit(const OGridFlowParams& p);
+
+// The scheme's name for logs and metrics: "upwind3", "upwind2", or
+// "upwind2-across/upwind3-along" when the directions differ.
+std::string ogrid_advection_name(const OGridFlowParams& p);
 
 class OGridFlow {
 public:

@@ -37,6 +37,8 @@ WapConfig read_wap_config(TableReader& root) {
     if (c.around % 2 != 0)
       throw InputError(s.where("around") + " must be even (a real FFT round the foil)");
     c.wall_spacing = s.number("wall_spacing", c.wall_spacing, {0.0, 0.2});
+    c.advection_across = s.text("advection_across", c.advection_across, {"upwind3", "upwind2"});
+    c.advection_along = s.text("advection_along", c.advection_along, {"upwind3", "upwind2"});
     c.heave_box = s.number("heave_box", c.heave_box, {0.5, 6.0});
     c.re = s.number("re", c.re, {1.0, 1e7});
     c.dx = s.number("dx", c.dx, {0.0, 0.5});
@@ -81,6 +83,8 @@ void write_wap_config(const WapConfig& c, toml::table& root) {
                                                   {"solver", c.solver},
                                                   {"around", c.around},
                                                   {"wall_spacing", c.wall_spacing},
+                                                  {"advection_across", c.advection_across},
+                                                  {"advection_along", c.advection_along},
                                                   {"heave_box", c.heave_box},
                                                   {"re", c.re},
                                                   {"dx", c.dx},
@@ -169,6 +173,8 @@ WapSetup make_wap_setup(const WaveConfig& waves, const WapConfig& w) {
     f.ogrid.around = w.around > 0 ? w.around : po.around;
     f.ogrid.wall_spacing = w.wall_spacing > 0 ? w.wall_spacing : po.wall_spacing;
     f.ogrid.far_field = 20.0;
+    f.ogrid_advection_across = w.advection_across == "upwind2" ? 2 : 3;
+    f.ogrid_advection_along = w.advection_along == "upwind2" ? 2 : 3;
     return s; // the Cartesian domain and box below do not apply
   }
   // The paper's domain: 10 C x 13 C, leading edge 4.5 C from the inlet; pivot at x = 0.

@@ -97,7 +97,8 @@ int run_prescribed(const CaseConfig& c, const std::filesystem::path& out,
   op.nu = params.nu;
   op.freestream = params.freestream;
   op.max_cfl = fc.max_cfl;
-  op.advection_order = fc.ogrid_advection_order;
+  op.advection_across = fc.ogrid_advection_across;
+  op.advection_along = fc.ogrid_advection_along;
   if (body_fitted)
     op.dt = fc.dt > 0 ? fc.dt : ogrid_stable_dt(*og, op.nu, u_scale, fc.cfl);
   params.dt = body_fitted ? op.dt : fc.dt > 0 ? fc.dt : stable_dt(grid, params.nu, u_scale, fc.cfl);
@@ -284,7 +285,7 @@ int run_prescribed(const CaseConfig& c, const std::filesystem::path& out,
   m["t_end"] = solver.time();
   m["nu"] = params.nu;
   // The O-grid has its own schemes: upwinded vorticity advection, a direct streamfunction solve.
-  m["convection"] = body_fitted ? (op.advection_order == 2 ? "upwind2" : "upwind3") : fc.convection;
+  m["convection"] = body_fitted ? ogrid_advection_name(op) : fc.convection;
   m["max_cfl"] = max_cfl;
   m["threads"] = thread_count();
   m["wall_s"] = wall;

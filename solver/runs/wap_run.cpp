@@ -155,6 +155,8 @@ int run_wap(const CaseConfig& c, const fs::path& out, const RunControl& control)
     op.nu = fp.nu;
     op.dt = ogrid_stable_dt(*og, op.nu, s.flow.u_max, w.cfl);
     op.max_cfl = s.flow.max_cfl;
+    op.advection_across = s.flow.ogrid_advection_across;
+    op.advection_along = s.flow.ogrid_advection_along;
   } else {
     fp.dt = stable_dt(grid, fp.nu, s.flow.u_max, w.cfl);
     fp.max_cfl = s.flow.max_cfl;
@@ -424,9 +426,8 @@ int run_wap(const CaseConfig& c, const fs::path& out, const RunControl& control)
   m["lev_CT_opt"] = lev.CT_opt;
   m["lev_CT_opt_ueff2"] = lev.CT_opt_ueff2;
   m["preset"] = w.preset;
-  m["convection"] = body_fitted
-                        ? (op.advection_order == 2 ? "upwind2" : "upwind3") // the O-grid's own
-                        : s.flow.convection;
+  m["convection"] = body_fitted ? ogrid_advection_name(op) // the O-grid's own
+                                : s.flow.convection;
   m["solver"] = s.flow.solver;
   m["cells"] = flow.cells();
   if (body_fitted) {

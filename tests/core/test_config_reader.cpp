@@ -203,3 +203,27 @@ TEST(ConfigReader, EveryCaseKeyIsDocumented) {
     EXPECT_TRUE(documented.count(key)) << key << " is read from case files but has no row in "
                                        << "docs/cases.md";
 }
+
+// [ogrid] advection sets both index directions; advection_across / advection_along override one
+// each, in any order; the resolved case keeps the pair.
+TEST(ConfigReader, OGridAdvectionPerDirection) {
+  const std::string head = "[flow]\nsolver = 'ogrid'\n[body]\nshape = 'ellipse'\n[ogrid]\n";
+  auto orders = [&](const std::string& keys) {
+    const CaseConfig c = parse_case(head + keys, "x.toml");
+    return std::pair{c.flow->ogrid_advection_across, c.flow->ogrid_advection_along};
+  };
+  EXPECT_EQ(orders(""), std::pair(3, 3));
+  EXPECT_EQ(orders("advection = 'upwind2'\n"), std::pair(2, 2));
+  EXPECT_EQ(orders("advection_across = 'upwind2'\n"), std::pair(2, 3));
+  EXPECT_EQ(orders("advection_along = 'upwind2'\n"), std::pair(3, 2));
+  EXPECT_EQ(orders("advection_along = 'upwind3'\nadvection = 'upwind2'\n"), std::pair(2, 3));
+  const CaseConfig c = parse_case(head + "advection_across = 'upwind2'\n", "x.toml");
+  std::ostringstream resolved;
+  resolved << to_toml(c);
+  const CaseConfig again = parse_case(resolved.str(), "resolved.toml");
+  EXPECT_EQ(again.flow->ogrid_advection_across, 2);
+  EXPECT_EQ(again.flow->ogrid_advection_along, 3);
+  const std::string e = error_of(head + "advection_along = 'upwind1'\n");
+  EXPECT_NE(e.find("ogrid.advection_along"), std::string::npos) << e;
+  EXPECT_NE(e.find("upwind2"), std::string::npos) << e;
+}

@@ -165,7 +165,7 @@ TEST(OGridFlow, SymmetricFoilHasNoLiftAndADrag) {
   for (int order : {3, 2}) {
     OGridFlowParams p;
     p.nu = 1e-3;
-    p.advection_order = order;
+    p.advection_across = p.advection_along = order;
     p.dt = ogrid_stable_dt(OGrid(coarse_spec()), p.nu, 2.0, 0.2);
     OGridFlow f(coarse_spec(), p, Pose{});
     while (f.time() < 0.5)
@@ -183,7 +183,10 @@ TEST(OGridFlow, SymmetricFoilHasNoLiftAndADrag) {
   std::printf("drag at t = 0.5: upwind3 %.6f, upwind2 %.6f\n", drag[1], drag[0]);
   EXPECT_NEAR(drag[0], drag[1], 0.05 * drag[1]);
   OGridFlowParams bad;
-  bad.advection_order = 1;
+  bad.advection_along = 1;
+  EXPECT_THROW(OGridFlow(coarse_spec(), bad, Pose{}), std::invalid_argument);
+  bad.advection_along = 3;
+  bad.advection_across = 4;
   EXPECT_THROW(OGridFlow(coarse_spec(), bad, Pose{}), std::invalid_argument);
 }
 
@@ -196,14 +199,14 @@ TEST(OGridFlow, AdamsBashforthLimitsOfTheUpwindSchemes) {
     const C e1 = std::exp(C(0, -k)), e2 = std::exp(C(0, -2 * k)), f1 = std::exp(C(0, k));
     return order == 3 ? (e2 - 6.0 * e1 + 3.0 + 2.0 * f1) / 6.0 : 0.5 * (3.0 - 4.0 * e1 + e2);
   };
-  auto worst_growth = [&](int order, double cfl) {
+  auto worst_growth = [&](int across, int along, double cfl) {
     double g = 0.0;
     for (int a = 0; a <= 48; ++a)
       for (int b = 0; b <= 48; ++b)
         for (int s = 0; s <= 10; ++s) {
           const double k1 = std::numbers::pi * a / 48, k2 = std::numbers::pi * b / 48;
           const double f = s / 10.0;
-          const C z = -cfl * (f * symbol(order, k1) + (1 - f) * symbol(order, k2));
+          const C z = -cfl * (f * symbol(across, k1) + (1 - f) * symbol(along, k2));
           // g^2 - (1 + 3/2 z) g + z/2 = 0
           const C B = -(1.0 + 1.5 * z), D = std::sqrt(B * B - 2.0 * z);
           g = std::max({g, std::abs((-B + D) / 2.0), std::abs((-B - D) / 2.0)});
@@ -212,25 +215,37 @@ TEST(OGridFlow, AdamsBashforthLimitsOfTheUpwindSchemes) {
   };
   for (int order : {2, 3}) {
     const double lim = ogrid_ab2_cfl_limit(order);
-    EXPECT_LE(worst_growth(order, 0.99 * lim), 1.0 + 1e-9) << "order " << order;
-    EXPECT_GT(worst_growth(order, 1.05 * lim), 1.0 + 1e-4) << "order " << order;
+    EXPECT_LE(worst_growth(order, order, 0.99 * lim), 1.0 + 1e-9) << "order " << order;
+    EXPECT_GT(worst_growth(order, order, 1.05 * lim), 1.0 + 1e-4) << "order " << order;
+  }
+  // A different order in each direction: the lower of the two limits.
+  for (auto [across, along] : {std::pair{2, 3}, std::pair{3, 2}}) {
+    OGridFlowParams p;
+    p.advection_across = across;
+    p.advection_along = along;
+    const double lim = ogrid_ab2_cfl_limit(p);
+    EXPECT_EQ(lim, ogrid_ab2_cfl_limit(2));
+    EXPECT_LE(worst_growth(across, along, 0.99 * lim), 1.0 + 1e-9) << across << "/" << along;
+    EXPECT_GT(worst_growth(across, along, 1.05 * lim), 1.0 + 1e-4) << across << "/" << along;
   }
 }
 
 // A step whose CFL number would pass the scheme's limit is cut into substeps that stay inside
 // it: second-order upwinding with a step set for CFL 0.4 (the shipped cases' setting).
 TEST(OGridFlow, SubstepsStayInsideTheSchemesStabilityLimit) {
-  for (int order : {2, 3}) {
+  for (auto [across, along] : {std::pair{2, 2}, std::pair{3, 3}, std::pair{2, 3}}) {
     OGridFlowParams p;
     p.nu = 1e-4;
-    p.advection_order = order;
+    p.advection_across = across;
+    p.advection_along = along;
     p.dt = ogrid_stable_dt(OGrid(coarse_spec()), p.nu, 1.0, 0.4);
     OGridFlow f(coarse_spec(), p, heave_pitch(0));
     double worst = 0.0;
     for (int k = 0; k < 60; ++k)
       worst = std::max(worst, f.step(heave_pitch(f.time() + p.dt)).cfl);
-    EXPECT_LE(worst, 0.7 * ogrid_ab2_cfl_limit(order) + 1e-12) << "order " << order;
-    EXPECT_GT(worst, 0.3 * ogrid_ab2_cfl_limit(order)) << "order " << order; // substeps were needed
+    const double lim = ogrid_ab2_cfl_limit(p);
+    EXPECT_LE(worst, 0.7 * lim + 1e-12) << across << "/" << along;
+    EXPECT_GT(worst, 0.3 * lim) << across << "/" << along; // substeps were needed
   }
 }
 

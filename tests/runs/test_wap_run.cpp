@@ -270,7 +270,7 @@ fields_every = 2.0
 TEST(WapRun, BodyFittedRunResumesByteIdentical) {
   const std::string text = std::string(kShortCase) +
                            "solver = 'ogrid'\naround = 64\nwall_spacing = 0.01\n"
-                           "cfl = 0.3\n";
+                           "advection_across = 'upwind2'\ncfl = 0.3\n";
   CaseConfig c = parse_case(text, "short_ogrid.toml");
   c.wap->t_end = 0.6;
   c.wap->checkpoint_every = 500;
@@ -288,6 +288,7 @@ TEST(WapRun, BodyFittedRunResumesByteIdentical) {
   const nlohmann::json m = results(base / "whole");
   EXPECT_EQ(m["status"], "finished");
   EXPECT_EQ(m["solver"], "ogrid");
+  EXPECT_EQ(m["convection"], "upwind2-across/upwind3-along"); // the case's scheme reaches the run
   EXPECT_EQ(m["nx"], 64);
   const auto rows = timeseries_rows(base / "whole");
   ASSERT_FALSE(rows.empty());
