@@ -2,8 +2,8 @@
 // following WaterLily's protocol: warm-up steps, several samples, the minimum reported.
 #include "cli_util.h"
 #include "commands.h"
-#include "flow.h"
 #include "error.h"
+#include "flow.h"
 #include "forces.h"
 #include "ogrid_flow.h"
 #include "vorticity_scene.h"
@@ -28,6 +28,7 @@ struct BenchOptions {
   bool render = false;
   std::string solver = "cartesian";
   int around = 256;
+  std::string advection_form = "flux";
 };
 
 // The benches' motion: the foil starts from rest (1 - cos profiles): an impulsive start at
@@ -54,6 +55,8 @@ int bench_ogrid(const BenchOptions& o) {
   spec.around = o.around;
   OGridFlowParams p;
   p.nu = 1e-4;
+  p.advection_form =
+      o.advection_form == "flux" ? OGridAdvectionForm::flux : OGridAdvectionForm::advective;
   const OGrid g(spec);
   p.dt = ogrid_stable_dt(g, p.nu, 3.0, 0.2);
   const auto pose_at = bench_pose;
@@ -79,6 +82,7 @@ int bench_ogrid(const BenchOptions& o) {
   const int threads = omp_get_max_threads();
   if (o.json) {
     std::cout << nlohmann::json{{"solver", "ogrid"},
+                                {"advection", ogrid_advection_name(p)},
                                 {"around", g.n()},
                                 {"lines", g.m() + 1},
                                 {"cells", g.nodes()},
@@ -93,11 +97,12 @@ int bench_ogrid(const BenchOptions& o) {
                      .dump(2)
               << "\n";
   } else {
-    std::cout << "O-grid " << g.n() << " x " << g.m() + 1 << " = " << g.nodes() << " nodes, dt "
-              << num(p.dt, 3) << ", " << threads << " thread(s), " << o.steps << " steps x "
-              << o.samples << " samples\n  " << num(ns, 4) << " ns per node per step, "
-              << num(1e3 * per_step, 4) << " ms per step, " << num(per_step / p.dt, 4)
-              << " s per time unit (set-up " << num(setup, 3) << " s)\n";
+    std::cout << "O-grid (" << ogrid_advection_name(p) << ") " << g.n() << " x " << g.m() + 1
+              << " = " << g.nodes() << " nodes, dt " << num(p.dt, 3) << ", " << threads
+              << " thread(s), " << o.steps << " steps x " << o.samples << " samples\n  "
+              << num(ns, 4) << " ns per node per step, " << num(1e3 * per_step, 4)
+              << " ms per step, " << num(per_step / p.dt, 4) << " s per time unit (set-up "
+              << num(setup, 3) << " s)\n";
   }
   return 0;
 }
@@ -187,6 +192,10 @@ Action add_bench(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--around", o->around, "ogrid: cells round the foil (even)")
       ->check(CLI::Range(16, 8192))
+      ->capture_default_str();
+  cmd->add_option("--advection-form", o->advection_form,
+                  "ogrid: the advective term at the nodes (advective) or as face fluxes (flux)")
+      ->check(CLI::IsMember({"advective", "flux"}))
       ->capture_default_str();
   cmd->add_flag("--render", o->render,
                 "Time the vorticity renderer (frames/s) instead of the solver");

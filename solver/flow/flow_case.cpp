@@ -125,6 +125,8 @@ FlowCase read_flow_case(TableReader& root) {
       across = along = order("advection", 3);
     c.ogrid_advection_across = order("advection_across", across);
     c.ogrid_advection_along = order("advection_along", along);
+    c.ogrid_advection_form =
+        o.text("advection_form", c.ogrid_advection_form, {"flux", "advective"});
     c.ogrid_sample_dx = o.number("sample_dx", c.ogrid_sample_dx, {1e-4, 1.0});
     o.finish();
     if (c.solver == "ogrid") {

@@ -45,6 +45,7 @@ struct FlowCase {
   // [ogrid] advection = "upwind3" | "upwind2" sets both directions; advection_across (xi) and
   // advection_along (eta) override one each.
   int ogrid_advection_across = 3, ogrid_advection_along = 3;
+  std::string ogrid_advection_form = "flux"; // [ogrid] advection_form: flux | advective
   double ogrid_sample_dx = 0.01; // spacing of the field snapshots sampled from the O-grid
   // [domain]
   double x_min = -10, x_max = 20, y_min = -10, y_max = 10;

@@ -95,9 +95,11 @@ Pose MotionPath::at(double t) const {
   Pose p;
   const bool before = t <= t_.front(), after = t >= t_.back();
   const double tc = std::clamp(t, t_.front(), t_.back());
-  const std::size_t k = std::min<std::size_t>(
-      static_cast<std::size_t>(std::upper_bound(t_.begin(), t_.end(), tc) - t_.begin()),
-      t_.size() - 1) - 1;
+  const std::size_t k =
+      std::min<std::size_t>(
+          static_cast<std::size_t>(std::upper_bound(t_.begin(), t_.end(), tc) - t_.begin()),
+          t_.size() - 1) -
+      1;
   eval(x_, k, tc, p.position.x, p.velocity.x, p.acceleration.x);
   eval(y_, k, tc, p.position.y, p.velocity.y, p.acceleration.y);
   eval(a_, k, tc, p.angle, p.omega, p.alpha);

@@ -32,6 +32,18 @@ struct Upwind2 {
     return speed > 0 ? 0.5 * (3.0 * c - 4.0 * m1 + m2) : 0.5 * (-3.0 * c + 4.0 * p1 - p2);
   }
 };
+// The flux form's face values between c and p1, upwinded by the sign of the flux through the
+// face: the differences of consecutive faces are the stencils above when the flux is uniform.
+struct Face3 {
+  double operator()(double flux, double m1, double c, double p1, double p2) const {
+    return flux > 0 ? (-m1 + 5.0 * c + 2.0 * p1) / 6.0 : (2.0 * c + 5.0 * p1 - p2) / 6.0;
+  }
+};
+struct Face2 {
+  double operator()(double flux, double m1, double c, double p1, double p2) const {
+    return flux > 0 ? 0.5 * (3.0 * c - m1) : 0.5 * (3.0 * p1 - p2);
+  }
+};
 } // namespace
 
 double ogrid_stable_dt(const OGrid& g, double nu, double u_max, double cfl) {
@@ -62,9 +74,10 @@ std::string ogrid_advection_name(const OGridFlowParams& p) {
   auto name = [](int order) {
     return order == 2 ? std::string("upwind2") : std::string("upwind3");
   };
+  const std::string form = p.advection_form == OGridAdvectionForm::flux ? " flux" : "";
   if (p.advection_across == p.advection_along)
-    return name(p.advection_across);
-  return name(p.advection_across) + "-across/" + name(p.advection_along) + "-along";
+    return name(p.advection_across) + form;
+  return name(p.advection_across) + "-across/" + name(p.advection_along) + "-along" + form;
 }
 
 OGridFlow::OGridFlow(const OGridSpec& spec, OGridFlowParams params, const Pose& initial)
@@ -275,7 +288,70 @@ double OGridFlow::rhs(std::vector<double>& r) const {
     }
     return cfl;
   };
+  // The flux (conservative) form: the cell of node (i, j) spans half an index each way; the
+  // volume flux through a face is the difference of psi at its two corners (each the mean of
+  // four nodes), so the fluxes out of every cell sum to zero exactly and the advection moves
+  // vorticity between cells without making or losing any, also where the velocity varies
+  // over a stencil (next to the wall, in a vortex eruption).
+  auto flux_sweep = [&](auto across, auto along) {
+    double cfl = 0.0;
+#pragma omp parallel for reduction(max : cfl) schedule(static)
+    for (int j = 1; j < m; ++j) {
+      const double inv_vol = 1.0 / (grid_.dxi_dj(j) * de);
+      const double* w = omega_.data() + static_cast<std::size_t>(n) * j;
+      // psi at the corner (i + 1/2, jl + 1/2), summed in the same order from both lines that
+      // share it, so that the face between them carries the same flux for both cells
+      auto corner = [&](int i, int ip, int jl) {
+        const double* q = psi_.data() + static_cast<std::size_t>(n) * jl;
+        return 0.25 * ((q[i] + q[ip]) + (q[i + n] + q[ip + n]));
+      };
+      // The face between lines jf and jf + 1 at node i, for the flux through it towards +j.
+      auto face_across = [&](int i, int jf, double flux) {
+        const double* c = omega_.data() + static_cast<std::size_t>(n) * jf + i;
+        if (jf == 0) // the wall face: central where the flow leaves the wall
+          return flux > 0 ? 0.5 * (c[0] + c[n]) : across(flux, 0.0, c[0], c[n], c[2 * n]);
+        if (jf == m - 1) // the far-field face: upwind from the far field
+          return flux < 0 ? c[n] : across(flux, c[-n], c[0], c[n], 0.0);
+        return across(flux, c[-n], c[0], c[n], c[2 * n]);
+      };
+      // Face i + 1/2 along the line: the flux through it towards +eta times its upwinded value.
+      auto face_along = [&](int i, double up, double down) {
+        const int im = i == 0 ? n - 1 : i - 1, ip = i + 1 == n ? 0 : i + 1;
+        const int ip2 = ip + 1 == n ? 0 : ip + 1;
+        const double g = -(up - down);
+        return g * along(g, w[im], w[i], w[ip], w[ip2]);
+      };
+      // Carried from node i - 1: its right-hand corners and the flux through its right face.
+      double left_up = corner(n - 1, 0, j), left_down = corner(n - 1, 0, j - 1);
+      double left_flux = face_along(n - 1, left_up, left_down);
+      for (int i = 0; i < n; ++i) {
+        const int ip = i + 1 == n ? 0 : i + 1, im = i == 0 ? n - 1 : i - 1;
+        const int k = i + n * j;
+        const double ih2 = inv_h2_[k];
+        const double up = corner(i, ip, j), down = corner(i, ip, j - 1);
+        // volume fluxes towards +j through the faces j + 1/2 and j - 1/2
+        const double f_up = up - left_up, f_down = down - left_down;
+        const double right_flux = face_along(i, up, down);
+        const double out = f_up * face_across(i, j, f_up) - f_down * face_across(i, j - 1, f_down) +
+                           right_flux - left_flux;
+        const double d2_eta = (w[ip] - 2.0 * w[i] + w[im]) * ide2;
+        r[k] = -out * ih2 * inv_vol + nu * ih2 * d2_eta;
+        const double Uz = 0.5 * (f_up + f_down) * ih2 * inv_vol; // d(index j)/dt
+        const double Ue = -0.5 * ((up - down) + (left_up - left_down)) * ih2 * inv_vol * de;
+        cfl = std::max(cfl, std::abs(Uz) + std::abs(Ue) / de);
+        left_up = up;
+        left_down = down;
+        left_flux = right_flux;
+      }
+    }
+    return cfl;
+  };
   const bool across2 = params_.advection_across == 2, along2 = params_.advection_along == 2;
+  if (params_.advection_form == OGridAdvectionForm::flux) {
+    if (across2)
+      return along2 ? flux_sweep(Face2{}, Face2{}) : flux_sweep(Face2{}, Face3{});
+    return along2 ? flux_sweep(Face3{}, Face2{}) : flux_sweep(Face3{}, Face3{});
+  }
   if (across2)
     return along2 ? sweep(Upwind2{}, Upwind2{}) : sweep(Upwind2{}, Upwind3{});
   return along2 ? sweep(Upwind3{}, Upwind2{}) : sweep(Upwind3{}, Upwind3{});

@@ -41,6 +41,11 @@
 
 namespace wap {
 
+// How the advective term w . grad(omega) is discretised: at the nodes, the velocity times
+// the upwinded derivative (advective); or as the difference of upwinded face fluxes whose
+// volume fluxes come from psi at the cell corners (flux: conserves the circulation exactly).
+enum class OGridAdvectionForm { advective, flux };
+
 struct OGridFlowParams {
   double nu = 1e-4;
   double dt = 1e-4;
@@ -52,6 +57,7 @@ struct OGridFlowParams {
   // it (eta); 3 (third order, the default) or 2 (second order, more dissipative).
   int advection_across = 3;
   int advection_along = 3;
+  OGridAdvectionForm advection_form = OGridAdvectionForm::flux;
   std::function<Vec2(double)> freestream = [](double) { return Vec2{1.0, 0.0}; };
 };
 
@@ -69,7 +75,7 @@ double ogrid_ab2_cfl_limit(int advection_order);
 double ogrid_ab2_cfl_limit(const OGridFlowParams& p);
 
 // The scheme's name for logs and metrics: "upwind3", "upwind2", or
-// "upwind2-across/upwind3-along" when the directions differ.
+// "upwind2-across/upwind3-along" when the directions differ; " flux" appended for the flux form.
 std::string ogrid_advection_name(const OGridFlowParams& p);
 
 class OGridFlow {

@@ -75,12 +75,12 @@ void* OGridPoisson::plan(bool forward, int rows) {
   std::lock_guard<std::mutex> lock(planner_lock());
   int len[] = {n_};
   void* p =
-      forward ? static_cast<void*>(fftw_plan_many_dft_r2c(
-                    1, len, rows, real_, nullptr, 1, n_, reinterpret_cast<fftw_complex*>(spec_),
-                    nullptr, 1, nk_, FFTW_ESTIMATE))
-              : static_cast<void*>(fftw_plan_many_dft_c2r(
-                    1, len, rows, reinterpret_cast<fftw_complex*>(spec_), nullptr, 1, nk_, real_,
-                    nullptr, 1, n_, FFTW_ESTIMATE));
+      forward ? static_cast<void*>(fftw_plan_many_dft_r2c(1, len, rows, real_, nullptr, 1, n_,
+                                                          reinterpret_cast<fftw_complex*>(spec_),
+                                                          nullptr, 1, nk_, FFTW_ESTIMATE))
+              : static_cast<void*>(
+                    fftw_plan_many_dft_c2r(1, len, rows, reinterpret_cast<fftw_complex*>(spec_),
+                                           nullptr, 1, nk_, real_, nullptr, 1, n_, FFTW_ESTIMATE));
   list.emplace_back(rows, p);
   return p;
 }
@@ -103,8 +103,8 @@ void OGridPoisson::solve_spectrum(const double* in, int rows, Spectrum& out) {
   rows = std::clamp(rows, 1, m_ + 1);
   std::memcpy(real_, in, static_cast<std::size_t>(n_) * rows * sizeof(double));
   fftw_execute(static_cast<fftw_plan>(plan(true, rows)));
-  std::fill(spec_ + static_cast<std::size_t>(nk_) * rows, spec_ + static_cast<std::size_t>(nk_) * (m_ + 1),
-            std::complex<double>(0.0, 0.0));
+  std::fill(spec_ + static_cast<std::size_t>(nk_) * rows,
+            spec_ + static_cast<std::size_t>(nk_) * (m_ + 1), std::complex<double>(0.0, 0.0));
   sweep();
   out.assign(spec_, spec_ + static_cast<std::size_t>(nk_) * (m_ + 1));
 }

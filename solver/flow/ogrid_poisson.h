@@ -33,7 +33,7 @@ public:
   void field_rows(const Spectrum& spectrum, int row0, int count, double* out);
 
 private:
-  void sweep(); // the tridiagonal solves across, on spec_
+  void sweep();                       // the tridiagonal solves across, on spec_
   void* plan(bool forward, int rows); // FFTW plan over the first `rows` rows, made once
   const OGrid& g_;
   int n_, m_, nk_;

@@ -39,6 +39,7 @@ WapConfig read_wap_config(TableReader& root) {
     c.wall_spacing = s.number("wall_spacing", c.wall_spacing, {0.0, 0.2});
     c.advection_across = s.text("advection_across", c.advection_across, {"upwind3", "upwind2"});
     c.advection_along = s.text("advection_along", c.advection_along, {"upwind3", "upwind2"});
+    c.advection_form = s.text("advection_form", c.advection_form, {"flux", "advective"});
     c.heave_box = s.number("heave_box", c.heave_box, {0.5, 6.0});
     c.re = s.number("re", c.re, {1.0, 1e7});
     c.dx = s.number("dx", c.dx, {0.0, 0.5});
@@ -85,6 +86,7 @@ void write_wap_config(const WapConfig& c, toml::table& root) {
                                                   {"wall_spacing", c.wall_spacing},
                                                   {"advection_across", c.advection_across},
                                                   {"advection_along", c.advection_along},
+                                                  {"advection_form", c.advection_form},
                                                   {"heave_box", c.heave_box},
                                                   {"re", c.re},
                                                   {"dx", c.dx},
@@ -175,6 +177,7 @@ WapSetup make_wap_setup(const WaveConfig& waves, const WapConfig& w) {
     f.ogrid.far_field = 20.0;
     f.ogrid_advection_across = w.advection_across == "upwind2" ? 2 : 3;
     f.ogrid_advection_along = w.advection_along == "upwind2" ? 2 : 3;
+    f.ogrid_advection_form = w.advection_form;
     return s; // the Cartesian domain and box below do not apply
   }
   // The paper's domain: 10 C x 13 C, leading edge 4.5 C from the inlet; pivot at x = 0.

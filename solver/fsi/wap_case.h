@@ -39,6 +39,7 @@ struct WapConfig {
   double wall_spacing = 0; // > 0 overrides the O-grid preset's first spacing (in xi)
   // The O-grid's upwinding across the wall and along it: "upwind3" | "upwind2".
   std::string advection_across = "upwind3", advection_along = "upwind3";
+  std::string advection_form = "flux"; // flux | advective (see FlowCase)
   double heave_box = 0.8; // heave frame: half-height of the refined box round the pivot, C
   double re = 1e4;
   double dx = 0.0;                           // > 0 overrides the preset's spacing

@@ -99,6 +99,8 @@ int run_prescribed(const CaseConfig& c, const std::filesystem::path& out,
   op.max_cfl = fc.max_cfl;
   op.advection_across = fc.ogrid_advection_across;
   op.advection_along = fc.ogrid_advection_along;
+  op.advection_form =
+      fc.ogrid_advection_form == "flux" ? OGridAdvectionForm::flux : OGridAdvectionForm::advective;
   if (body_fitted)
     op.dt = fc.dt > 0 ? fc.dt : ogrid_stable_dt(*og, op.nu, u_scale, fc.cfl);
   params.dt = body_fitted ? op.dt : fc.dt > 0 ? fc.dt : stable_dt(grid, params.nu, u_scale, fc.cfl);

@@ -157,6 +157,8 @@ int run_wap(const CaseConfig& c, const fs::path& out, const RunControl& control)
     op.max_cfl = s.flow.max_cfl;
     op.advection_across = s.flow.ogrid_advection_across;
     op.advection_along = s.flow.ogrid_advection_along;
+    op.advection_form = s.flow.ogrid_advection_form == "flux" ? OGridAdvectionForm::flux
+                                                              : OGridAdvectionForm::advective;
   } else {
     fp.dt = stable_dt(grid, fp.nu, s.flow.u_max, w.cfl);
     fp.max_cfl = s.flow.max_cfl;

@@ -305,10 +305,13 @@ TEST(OGridFlow, CoarseHeavingPitchingFoilFollowsTheReference) {
   for (const QuantityComparison& q : c.quantities) {
     print_comparison(q);
     SCOPED_TRACE(q.name);
-    EXPECT_GT(q.correlation, 0.93);
-    EXPECT_LT(std::abs(q.amplitude_error()), 0.15);
+    // flux form: correlation 0.997-0.999, amplitudes within 3 % (the advective form, before
+    // the eleventh session: 0.93-0.98 and up to 13 %)
+    EXPECT_GT(q.correlation, 0.99);
+    EXPECT_LT(std::abs(q.amplitude_error()), 0.05);
+    EXPECT_LT(q.rel_rms_diff, 0.12);
   }
-  EXPECT_LT(std::abs(c.quantities[0].mean_error()), 0.10); // C_T (+8 % on this grid)
+  EXPECT_LT(std::abs(c.quantities[0].mean_error()), 0.03); // C_T (-0.7 %; advective form +8 %)
 }
 
 // Field snapshots of an O-grid flow: the lab-frame velocity far from the body is the free
@@ -371,11 +374,12 @@ TEST(OGridFlow, CoarseReplayOfThePassiveRunFollowsTheReference) {
   for (const QuantityComparison& q : cmp.quantities) {
     print_comparison(q);
     SCOPED_TRACE(q.name);
-    // A check of the pipeline (a sign, a frame or a time shift breaks the correlation), not
-    // of the accuracy: on this grid the O-grid's rms is 9 / 15 / 34 % above the reference's
-    // for C_T / C_L / C_M (docs/validation.md has the grid study).
-    EXPECT_GT(q.correlation, 0.95);
-    EXPECT_LT(std::abs(q.rms / q.rms_ref - 1.0), 0.5);
+    // On this coarse grid (96 round) the flux form's histories are 20 / 15 / 19 % rms from the
+    // reference's for C_T / C_L / C_M, correlation 0.97 / 0.996 / 0.988; the advective form
+    // (before the eleventh session) left C_M 46 % off. docs/validation.md has the grid study.
+    EXPECT_GT(q.correlation, 0.96);
+    EXPECT_LT(std::abs(q.rms / q.rms_ref - 1.0), 0.2);
+    EXPECT_LT(q.rel_rms_diff, 0.3);
   }
   // A generic run writes fields by default, the case file's t_end / 50 apart (49.9 / 50 =
   // 0.998, resolved when the file was read) from t = 0: here t = 0, 1, 2, 3.
@@ -391,47 +395,51 @@ TEST(OGridFlow, CoarseReplayOfThePassiveRunFollowsTheReference) {
 // A Lamb-Oseen vortex added to the initial flow is carried by the free stream: a vortex 1 C
 // above the foil (which hardly deflects it) travels 1 C in a time unit, keeps its height and
 // its circulation (cases/validation/vortex_foil.toml is the close pass).
+// Both forms of the advective term (advective and flux).
 TEST(OGridFlow, AddedVortexIsCarriedByTheStream) {
-  OGridSpec s = coarse_spec();
-  s.around = 128;
-  OGridFlowParams p;
-  p.nu = 1e-4;
-  p.dt = ogrid_stable_dt(OGrid(s), p.nu, 2.0, 0.4);
-  OGridFlow f(s, p, Pose{});
-  const LambOseen v{{-1.0, 1.0}, -0.5, 0.2};
-  f.add_vorticity([&](Vec2 x) { return v.vorticity(x); });
-  const OGrid& g = f.grid();
-  // The centroid and circulation of the vorticity within 0.6 of `c` (the vortex, not the wall).
-  auto measure = [&](Vec2 c, Vec2& centroid, double& circulation) {
-    double W = 0, sx = 0, sy = 0;
-    circulation = 0;
-    for (int j = 1; j < g.m(); ++j)
-      for (int i = 0; i < g.n(); ++i) {
-        const int k = i + g.n() * j;
-        const Vec2 X = g.position(k);
-        if (std::hypot(X.x - c.x, X.y - c.y) > 0.6)
-          continue;
-        const double area = g.h2(k) * g.dxi_dj(j) * g.d_eta(), w = f.vorticity()[k] * area;
-        circulation += w;
-        W += w;
-        sx += w * X.x;
-        sy += w * X.y;
-      }
-    centroid = {sx / W, sy / W};
-  };
-  Vec2 c0, c1;
-  double g0 = 0, g1 = 0;
-  measure(v.centre, c0, g0);
-  EXPECT_NEAR(c0.x, -1.0, 0.01);
-  EXPECT_NEAR(g0, -0.5, 0.01);
-  while (f.time() < 1.0 - 1e-9)
-    f.step(Pose{});
-  measure(c0 + Vec2{1.0, 0.0}, c1, g1);
-  std::printf("vortex after t = %.3f: moved (%.4f, %.4f), circulation %.4f (was %.4f)\n", f.time(),
-              c1.x - c0.x, c1.y - c0.y, g1, g0);
-  EXPECT_NEAR(c1.x - c0.x, 1.0, 0.05);
-  EXPECT_NEAR(c1.y - c0.y, 0.0, 0.03);
-  EXPECT_NEAR(g1, g0, 0.02 * std::abs(g0));
+  for (OGridAdvectionForm form : {OGridAdvectionForm::advective, OGridAdvectionForm::flux}) {
+    OGridSpec s = coarse_spec();
+    s.around = 128;
+    OGridFlowParams p;
+    p.nu = 1e-4;
+    p.advection_form = form;
+    p.dt = ogrid_stable_dt(OGrid(s), p.nu, 2.0, 0.4);
+    OGridFlow f(s, p, Pose{});
+    const LambOseen v{{-1.0, 1.0}, -0.5, 0.2};
+    f.add_vorticity([&](Vec2 x) { return v.vorticity(x); });
+    const OGrid& g = f.grid();
+    // The centroid and circulation of the vorticity within 0.6 of `c` (the vortex, not the wall).
+    auto measure = [&](Vec2 c, Vec2& centroid, double& circulation) {
+      double W = 0, sx = 0, sy = 0;
+      circulation = 0;
+      for (int j = 1; j < g.m(); ++j)
+        for (int i = 0; i < g.n(); ++i) {
+          const int k = i + g.n() * j;
+          const Vec2 X = g.position(k);
+          if (std::hypot(X.x - c.x, X.y - c.y) > 0.6)
+            continue;
+          const double area = g.h2(k) * g.dxi_dj(j) * g.d_eta(), w = f.vorticity()[k] * area;
+          circulation += w;
+          W += w;
+          sx += w * X.x;
+          sy += w * X.y;
+        }
+      centroid = {sx / W, sy / W};
+    };
+    Vec2 c0, c1;
+    double g0 = 0, g1 = 0;
+    measure(v.centre, c0, g0);
+    EXPECT_NEAR(c0.x, -1.0, 0.01);
+    EXPECT_NEAR(g0, -0.5, 0.01);
+    while (f.time() < 1.0 - 1e-9)
+      f.step(Pose{});
+    measure(c0 + Vec2{1.0, 0.0}, c1, g1);
+    std::printf("%s: vortex after t = %.3f: moved (%.4f, %.4f), circulation %.4f (was %.4f)\n",
+                ogrid_advection_name(p).c_str(), f.time(), c1.x - c0.x, c1.y - c0.y, g1, g0);
+    EXPECT_NEAR(c1.x - c0.x, 1.0, 0.05);
+    EXPECT_NEAR(c1.y - c0.y, 0.0, 0.03);
+    EXPECT_NEAR(g1, g0, 0.02 * std::abs(g0));
+  }
 }
 
 TEST(LambOseen, VelocityHasTheVortexCirculationAndVorticity) {

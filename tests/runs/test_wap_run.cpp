@@ -288,7 +288,8 @@ TEST(WapRun, BodyFittedRunResumesByteIdentical) {
   const nlohmann::json m = results(base / "whole");
   EXPECT_EQ(m["status"], "finished");
   EXPECT_EQ(m["solver"], "ogrid");
-  EXPECT_EQ(m["convection"], "upwind2-across/upwind3-along"); // the case's scheme reaches the run
+  EXPECT_EQ(m["convection"],
+            "upwind2-across/upwind3-along flux"); // the case's scheme reaches the run
   EXPECT_EQ(m["nx"], 64);
   const auto rows = timeseries_rows(base / "whole");
   ASSERT_FALSE(rows.empty());
