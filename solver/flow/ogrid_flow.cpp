@@ -94,6 +94,8 @@ OGridFlow::OGridFlow(const OGridSpec& spec, OGridFlowParams params, const Pose& 
   psi_.assign(nodes, 0.0);
   r_.assign(nodes, 0.0);
   r_old_.assign(nodes, 0.0);
+  corner_.assign(static_cast<std::size_t>(n) * grid_.m(), 0.0);
+  face_flux_.assign(static_cast<std::size_t>(n) * grid_.m(), 0.0);
   outflow_.assign(n, 0);
   s1_ = grid_.xi(1) - grid_.xi(0);
   s2_ = grid_.xi(2) - grid_.xi(0);
@@ -294,54 +296,62 @@ double OGridFlow::rhs(std::vector<double>& r) const {
   // vorticity between cells without making or losing any, also where the velocity varies
   // over a stencil (next to the wall, in a vortex eruption).
   auto flux_sweep = [&](auto across, auto along) {
+  // Pass 1, per face line jf + 1/2 (between lines jf and jf + 1, jf = 0 .. M-1): psi at its
+  // corners (i + 1/2, jf + 1/2) and the vorticity flux through its faces towards +j. Each
+  // face is computed once, so the two cells that share it see the same flux.
+#pragma omp parallel for schedule(static)
+    for (int jf = 0; jf < m; ++jf) {
+      const double* q = psi_.data() + static_cast<std::size_t>(n) * jf;
+      const double* c = omega_.data() + static_cast<std::size_t>(n) * jf;
+      double* corner = corner_.data() + static_cast<std::size_t>(n) * jf;
+      double* flux_j = face_flux_.data() + static_cast<std::size_t>(n) * jf;
+      for (int i = 0; i < n; ++i) {
+        const int ip = i + 1 == n ? 0 : i + 1;
+        corner[i] = 0.25 * ((q[i] + q[ip]) + (q[i + n] + q[ip + n]));
+      }
+      for (int i = 0; i < n; ++i) {
+        const double f = corner[i] - corner[i == 0 ? n - 1 : i - 1]; // volume flux
+        double value;
+        if (jf == 0) // the wall face: central where the flow leaves the wall
+          value = f > 0 ? 0.5 * (c[i] + c[i + n]) : across(f, 0.0, c[i], c[i + n], c[i + 2 * n]);
+        else if (jf == m - 1) // the far-field face: upwind from the far field
+          value = f < 0 ? c[i + n] : across(f, c[i - n], c[i], c[i + n], 0.0);
+        else
+          value = across(f, c[i - n], c[i], c[i + n], c[i + 2 * n]);
+        flux_j[i] = f * value;
+      }
+    }
+    // Pass 2, per node: the faces along the line (each computed once, carried to the next
+    // node), the net flux out of the cell, the diffusion along.
     double cfl = 0.0;
 #pragma omp parallel for reduction(max : cfl) schedule(static)
     for (int j = 1; j < m; ++j) {
       const double inv_vol = 1.0 / (grid_.dxi_dj(j) * de);
       const double* w = omega_.data() + static_cast<std::size_t>(n) * j;
-      // psi at the corner (i + 1/2, jl + 1/2), summed in the same order from both lines that
-      // share it, so that the face between them carries the same flux for both cells
-      auto corner = [&](int i, int ip, int jl) {
-        const double* q = psi_.data() + static_cast<std::size_t>(n) * jl;
-        return 0.25 * ((q[i] + q[ip]) + (q[i + n] + q[ip + n]));
-      };
-      // The face between lines jf and jf + 1 at node i, for the flux through it towards +j.
-      auto face_across = [&](int i, int jf, double flux) {
-        const double* c = omega_.data() + static_cast<std::size_t>(n) * jf + i;
-        if (jf == 0) // the wall face: central where the flow leaves the wall
-          return flux > 0 ? 0.5 * (c[0] + c[n]) : across(flux, 0.0, c[0], c[n], c[2 * n]);
-        if (jf == m - 1) // the far-field face: upwind from the far field
-          return flux < 0 ? c[n] : across(flux, c[-n], c[0], c[n], 0.0);
-        return across(flux, c[-n], c[0], c[n], c[2 * n]);
-      };
-      // Face i + 1/2 along the line: the flux through it towards +eta times its upwinded value.
-      auto face_along = [&](int i, double up, double down) {
-        const int im = i == 0 ? n - 1 : i - 1, ip = i + 1 == n ? 0 : i + 1;
-        const int ip2 = ip + 1 == n ? 0 : ip + 1;
-        const double g = -(up - down);
+      const double* up = corner_.data() + static_cast<std::size_t>(n) * j;
+      const double* down = up - n;
+      const double* flux_up = face_flux_.data() + static_cast<std::size_t>(n) * j;
+      const double* flux_down = flux_up - n;
+      // face i + 1/2: the flux towards +eta times the upwinded value
+      auto face_along = [&](int im, int i, int ip, int ip2) {
+        const double g = -(up[i] - down[i]);
         return g * along(g, w[im], w[i], w[ip], w[ip2]);
       };
-      // Carried from node i - 1: its right-hand corners and the flux through its right face.
-      double left_up = corner(n - 1, 0, j), left_down = corner(n - 1, 0, j - 1);
-      double left_flux = face_along(n - 1, left_up, left_down);
+      double left_flux = face_along(n - 2, n - 1, 0, 1);
       for (int i = 0; i < n; ++i) {
         const int ip = i + 1 == n ? 0 : i + 1, im = i == 0 ? n - 1 : i - 1;
+        const int ip2 = ip + 1 == n ? 0 : ip + 1;
         const int k = i + n * j;
         const double ih2 = inv_h2_[k];
-        const double up = corner(i, ip, j), down = corner(i, ip, j - 1);
-        // volume fluxes towards +j through the faces j + 1/2 and j - 1/2
-        const double f_up = up - left_up, f_down = down - left_down;
-        const double right_flux = face_along(i, up, down);
-        const double out = f_up * face_across(i, j, f_up) - f_down * face_across(i, j - 1, f_down) +
-                           right_flux - left_flux;
+        const double right_flux = face_along(im, i, ip, ip2);
+        const double out = flux_up[i] - flux_down[i] + right_flux - left_flux;
+        left_flux = right_flux;
         const double d2_eta = (w[ip] - 2.0 * w[i] + w[im]) * ide2;
         r[k] = -out * ih2 * inv_vol + nu * ih2 * d2_eta;
-        const double Uz = 0.5 * (f_up + f_down) * ih2 * inv_vol; // d(index j)/dt
-        const double Ue = -0.5 * ((up - down) + (left_up - left_down)) * ih2 * inv_vol * de;
+        // index speeds at the node, from the mean volume fluxes through opposite faces
+        const double Uz = 0.5 * ((up[i] - up[im]) + (down[i] - down[im])) * ih2 * inv_vol;
+        const double Ue = -0.5 * ((up[i] - down[i]) + (up[im] - down[im])) * ih2 * inv_vol * de;
         cfl = std::max(cfl, std::abs(Uz) + std::abs(Ue) / de);
-        left_up = up;
-        left_down = down;
-        left_flux = right_flux;
       }
     }
     return cfl;

@@ -154,10 +154,13 @@ private:
   Eigen::VectorXd wall_rhs_, wall_z_;
   OGridPoisson::Spectrum spectrum_, correction_;
   std::vector<double> near_wall_; // lines 1 and 2 of the particular streamfunction
-  double substep_cfl_ = 0.4;      // target_cfl within 0.7 of the scheme's AB2 limit
-  int level_ = 0;                 // substep level of the last step (set_pose solves its wall)
-  double dt_prev_ = 0.0;          // the last substep's length (variable-step AB2)
-  std::vector<char> outflow_;     // far-field nodes where the flow leaves
+  // The flux form's scratch, per face line j + 1/2: psi at the corners, the vorticity fluxes
+  // across (rhs() fills them first; mutable, as they carry nothing between calls).
+  mutable std::vector<double> corner_, face_flux_;
+  double substep_cfl_ = 0.4;  // target_cfl within 0.7 of the scheme's AB2 limit
+  int level_ = 0;             // substep level of the last step (set_pose solves its wall)
+  double dt_prev_ = 0.0;      // the last substep's length (variable-step AB2)
+  std::vector<char> outflow_; // far-field nodes where the flow leaves
   double s1_ = 0, s2_ = 0, d0_ = 0, d1_ = 0, d2_ = 0; // wall stencils in xi
   double wall_c1_ = 0, wall_c2_ = 0;                  // wall vorticity from psi (c2 / c1)
   double psi_b_ = 0.0, t_ = 0.0;
