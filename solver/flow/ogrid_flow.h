@@ -18,8 +18,14 @@
 //     impulsive start). psi_b is set by the pressure being single-valued round the body: the
 //     tangential momentum balance at the wall, dp/ds = -a_wall . s + nu d(omega)/dn,
 //     integrated round the wall must vanish.
-// Time: Adams-Bashforth 2 for advection (upwinded in each index direction, third order by
-// default) and
+// Advection in flux form (by default): the volume flux through each cell face from psi at
+// its corners, times an upwinded face value (third order by default, chosen per index
+// direction), so that the vorticity leaving one cell is what the next receives; the
+// advective form (node velocity times upwinded derivative, kept for comparison) is not
+// conservative, its mismatch largest next to the wall, where omega is large and the velocity
+// varies fast across the stencil; it left the moment's history 38 % rms from a body-fitted
+// reference where the flux form is 13 % (docs/validation.md, "Eleventh session").
+// Time: Adams-Bashforth 2 for advection and
 // the diffusion along the wall; the diffusion across (the stiff direction, cells of 1e-4 C at
 // the nose) Crank-Nicolson, with the wall vorticity at the new time solved together with it
 // by an influence matrix (the no-slip wall vorticity at every wall node, and psi_b): one
