@@ -327,6 +327,13 @@ Grid make_grid(const FlowCase& c) {
   return g;
 }
 
+void apply_ogrid_scheme(const FlowCase& c, OGridFlowParams& p) {
+  p.advection_across = c.ogrid_advection_across;
+  p.advection_along = c.ogrid_advection_along;
+  p.advection_form =
+      c.ogrid_advection_form == "flux" ? OGridAdvectionForm::flux : OGridAdvectionForm::advective;
+}
+
 OGridSpec make_ogrid_spec(const FlowCase& c) {
   OGridSpec s = c.ogrid;
   s.a = 0.5 * c.chord;

@@ -7,6 +7,7 @@
 #include "grid.h"
 #include "motion_path.h"
 #include "ogrid.h"
+#include "ogrid_flow.h"
 #include "vortex.h"
 
 #include <memory>
@@ -97,6 +98,9 @@ Grid make_grid(const FlowCase& c);
 // The O-grid round the case's ellipse (chord, thickness, pivot of [body]) with [ogrid]'s
 // resolution.
 OGridSpec make_ogrid_spec(const FlowCase& c);
+// The case's O-grid advection scheme (upwinding per direction, form) into the solver's
+// parameters: shared by generic and WAP runs.
+void apply_ogrid_scheme(const FlowCase& c, OGridFlowParams& p);
 std::unique_ptr<Shape> make_shape(const FlowCase& c, const std::string& case_dir);
 // The body's pose at time t for the prescribed motion.
 Pose prescribed_pose(const FlowCase& c, double t);

@@ -97,10 +97,7 @@ int run_prescribed(const CaseConfig& c, const std::filesystem::path& out,
   op.nu = params.nu;
   op.freestream = params.freestream;
   op.max_cfl = fc.max_cfl;
-  op.advection_across = fc.ogrid_advection_across;
-  op.advection_along = fc.ogrid_advection_along;
-  op.advection_form =
-      fc.ogrid_advection_form == "flux" ? OGridAdvectionForm::flux : OGridAdvectionForm::advective;
+  apply_ogrid_scheme(fc, op);
   if (body_fitted)
     op.dt = fc.dt > 0 ? fc.dt : ogrid_stable_dt(*og, op.nu, u_scale, fc.cfl);
   params.dt = body_fitted ? op.dt : fc.dt > 0 ? fc.dt : stable_dt(grid, params.nu, u_scale, fc.cfl);

@@ -155,10 +155,7 @@ int run_wap(const CaseConfig& c, const fs::path& out, const RunControl& control)
     op.nu = fp.nu;
     op.dt = ogrid_stable_dt(*og, op.nu, s.flow.u_max, w.cfl);
     op.max_cfl = s.flow.max_cfl;
-    op.advection_across = s.flow.ogrid_advection_across;
-    op.advection_along = s.flow.ogrid_advection_along;
-    op.advection_form = s.flow.ogrid_advection_form == "flux" ? OGridAdvectionForm::flux
-                                                              : OGridAdvectionForm::advective;
+    apply_ogrid_scheme(s.flow, op);
   } else {
     fp.dt = stable_dt(grid, fp.nu, s.flow.u_max, w.cfl);
     fp.max_cfl = s.flow.max_cfl;
