@@ -8,6 +8,7 @@
 #include "history_compare.h"
 
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -18,8 +19,62 @@ namespace {
 struct CompareOptions {
   std::string run, reference, json_file, figure_prefix;
   double from = 0.0, to = 1e300;
-  bool json = false;
+  bool json = false, pitch = false;
 };
+
+// I, c and K of a WAP run, from its metrics.json.
+PitchCoefficients run_pitch_coefficients(const std::filesystem::path& dir) {
+  const std::filesystem::path path = dir / "metrics.json";
+  std::ifstream in(path);
+  if (!in)
+    throw InputError("--pitch needs a WAP run directory: " + path.string() + " is missing");
+  nlohmann::json m;
+  try {
+    m = nlohmann::json::parse(in);
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(path.string() + ": not JSON (" + e.what() + ")");
+  }
+  auto number = [&](const char* key, bool required) {
+    if (!m.contains(key) || !m[key].is_number()) {
+      if (required)
+        throw InputError(path.string() + ": no number '" + key +
+                         "' (--pitch needs a WAP run's metrics)");
+      return 0.0;
+    }
+    return m[key].get<double>();
+  };
+  return {number("I", true), number("damping", false), number("K", true)};
+}
+
+void write_pitch_figure(const History& run, const History& ref, const PitchCoefficients& p,
+                        const PitchResidual& with_ref, const std::string& prefix) {
+  render::FigureSpec fig;
+  fig.title = "Pitch equation on the run's theta(t)";
+  fig.xlabel = "t U/C";
+  fig.ylabel = "moment";
+  fig.width = 1200;
+  fig.height = 420;
+  fig.xrange = {with_ref.t0, with_ref.t1};
+  auto series = [&](const std::vector<double>& t, const std::vector<double>& y,
+                    const std::string& label, int colour, double width) {
+    render::Series s;
+    s.label = label;
+    s.style = render::Series::Style::line;
+    s.color = render::palette(colour);
+    s.width = width;
+    for (std::size_t k = 0; k < t.size(); ++k)
+      if (t[k] >= with_ref.t0 && t[k] <= with_ref.t1) {
+        s.x.push_back(t[k]);
+        s.y.push_back(y[k]);
+      }
+    return s;
+  };
+  fig.series.push_back(series(ref.t, ref.columns.at("CM"), "reference C_M", 6, 2.0));
+  fig.series.push_back(series(run.t, run.columns.at("CM"), "run C_M", 0, 1.5));
+  fig.series.push_back(
+      series(run.t, pitch_moment_needed(run, p), "I theta'' + c theta' + K theta (run)", 1, 1.2));
+  render::render_figure(fig, prefix + "_pitch.png");
+}
 
 void write_figures(const History& run, const History& ref, const HistoryComparison& c,
                    const std::string& prefix) {
@@ -67,10 +122,17 @@ Action add_compare(CLI::App& app) {
   cmd->add_option("--json-file", o->json_file, "Also write the JSON here");
   cmd->add_option("--figure", o->figure_prefix,
                   "Write PREFIX_CT.png, PREFIX_CL.png, PREFIX_CM.png (run over reference)");
+  cmd->add_flag("--pitch", o->pitch,
+                "Also check the pitch equation I theta'' + c theta' + K theta = C_M on the "
+                "run's theta(t) with the run's and the reference's C_M (run: a WAP run directory)");
   return [o]() {
     std::filesystem::path run = o->run;
-    if (std::filesystem::is_directory(run))
+    const bool is_dir = std::filesystem::is_directory(run);
+    if (is_dir)
       run /= "timeseries.csv";
+    if (o->pitch && !is_dir)
+      throw InputError("--pitch needs a WAP run directory (its metrics.json and timeseries.csv), "
+                       "not the file " + o->run);
     const History a = read_history(run.string());
     const History b = read_history(o->reference);
     const HistoryComparison c = compare_histories(a, b, o->from, o->to);
@@ -90,10 +152,32 @@ Action add_compare(CLI::App& app) {
                    {"amplitude_error", q.amplitude_error()},
                    {"correlation", q.correlation},
                    {"rel_rms_diff", q.rel_rms_diff}};
+    PitchCoefficients pc;
+    PitchResidual self, with_ref;
+    if (o->pitch) {
+      pc = run_pitch_coefficients(o->run);
+      self = pitch_residual(a, a, pc, c.t0, c.t1);
+      with_ref = pitch_residual(a, b, pc, c.t0, c.t1);
+      auto entry = [](const PitchResidual& r) {
+        return nlohmann::json{{"window", {r.t0, r.t1}},
+                              {"rms_moment", r.rms_moment},
+                              {"rms_residual", r.rms_residual},
+                              {"relative", r.relative()}};
+      };
+      j["pitch"] = {{"I", pc.I},
+                    {"damping", pc.c},
+                    {"K", pc.K},
+                    {"rms_needed", with_ref.rms_needed},
+                    {"with_run_moment", entry(self)},
+                    {"with_reference_moment", entry(with_ref)}};
+    }
     if (!o->json_file.empty())
       write_file_atomic(o->json_file, j.dump(2) + "\n");
-    if (!o->figure_prefix.empty())
+    if (!o->figure_prefix.empty()) {
       write_figures(a, b, c, o->figure_prefix);
+      if (o->pitch)
+        write_pitch_figure(a, b, pc, with_ref, o->figure_prefix);
+    }
     if (o->json) {
       std::cout << j.dump(2) << "\n";
       return 0;
@@ -107,6 +191,16 @@ Action add_compare(CLI::App& app) {
                   q.name.c_str(), q.mean, q.mean_ref, 100 * q.mean_error(), q.rms, q.rms_ref,
                   q.amplitude, q.amplitude_ref, 100 * q.amplitude_error(), q.correlation,
                   q.rel_rms_diff);
+    }
+    if (o->pitch) {
+      std::printf("  pitch equation I theta'' + c theta' + K theta = C_M on the run's theta(t) "
+                  "(I %.4g, c %.4g, K %.4g):\n"
+                  "    rms of I theta'' + c theta' + K theta   %8.4f\n",
+                  pc.I, pc.c, pc.K, with_ref.rms_needed);
+      std::printf("    residual with the run's C_M        %8.4f (%5.1f %% of its rms %.4f)\n",
+                  self.rms_residual, 100 * self.relative(), self.rms_moment);
+      std::printf("    residual with the reference's C_M  %8.4f (%5.1f %% of its rms %.4f)\n",
+                  with_ref.rms_residual, 100 * with_ref.relative(), with_ref.rms_moment);
     }
     return 0;
   };

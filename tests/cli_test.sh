@@ -112,6 +112,24 @@ python3 -c "import json,sys; j=json.load(open('$tmp/c.json')); sys.exit(0 if j['
 check "compare: the reference against itself (mean C_T 0.1650, no difference)" $?
 printf 't,CT\n1,0.5\n2,oops\n' > "$tmp/h.csv"
 bad "h.csv:3: column 'CT' is not a finite number" compare "$tmp/h.csv" "$ref"
+# wap compare --pitch: theta = 0.2 sin(w t) driven by exactly its moment satisfies the pitch
+# equation; one 10 % stronger leaves a residual of 1/11 of its rms; a file is not a WAP run.
+mkdir -p "$tmp/pr"
+python3 - "$tmp/pr" <<'PY'
+import json, math, sys
+d = sys.argv[1]; I, K, w = 0.28, 3.0, 2 * math.pi * 0.3
+json.dump({"I": I, "K": K, "damping": 0.0}, open(d + "/metrics.json", "w"))
+with open(d + "/timeseries.csv", "w") as f, open(d + "/ref.csv", "w") as g:
+    f.write("t,h,theta,thetadot,CT,CL,CM\n"); g.write("t,CM\n")
+    for k in range(20001):
+        t = 1e-3 * k; m = (K - I * w * w) * 0.2 * math.sin(w * t)
+        f.write("%.4f,0,%.12g,%.12g,0,0,%.12g\n" % (t, 0.2 * math.sin(w * t), 0.2 * w * math.cos(w * t), m))
+        if k % 10 == 0: g.write("%.3f,%.12g\n" % (t, 1.1 * m))
+PY
+"$WAP" compare "$tmp/pr" "$tmp/pr/ref.csv" --pitch --json > "$tmp/pr.json"; check "compare --pitch exit 0" $?
+python3 -c "import json,sys; p=json.load(open('$tmp/pr.json'))['pitch']; sys.exit(0 if p['with_run_moment']['relative']<1e-4 and abs(p['with_reference_moment']['relative']-1/11)<1e-3 else 1)"
+check "compare --pitch: exact moment leaves no residual, a 10 % stronger one 1/11" $?
+bad "--pitch needs a WAP run directory" compare "$tmp/h.csv" "$ref" --pitch
 
 # A generic run writes fields by default (t_end / 50 apart) and its ParaView view; wap render
 # turns them into frames, a snapshot strip and a movie; wap paraview rewrites the view.

@@ -59,12 +59,14 @@ History read_history(const std::string& path) {
       use[k] = {"CT", -1.0};
     else if (h == "CM_pivot" || h == "Cm_pivot")
       use[k] = {"CM", 1.0};
+    else if (h == "theta" || h == "thetadot")
+      use[k] = {h, 1.0};
   }
   History hist;
   for (const auto& [name, sign] : use)
     if (!name.empty())
       hist.columns[name];
-  if (hist.columns.empty())
+  if (!hist.columns.count("CT") && !hist.columns.count("CL") && !hist.columns.count("CM"))
     throw InputError(path + ":" + std::to_string(lineno) + ": no CT, CD, CL or CM column");
   while (std::getline(in, line)) {
     ++lineno;
@@ -149,6 +151,53 @@ HistoryComparison compare_histories(const History& run, const History& ref, doub
     q.amplitude_ref = 0.5 * (*yhi - *ylo);
     out.quantities.push_back(q);
   }
+  return out;
+}
+
+std::vector<double> pitch_moment_needed(const History& run, const PitchCoefficients& p) {
+  const auto th = run.columns.find("theta"), om = run.columns.find("thetadot");
+  if (th == run.columns.end() || om == run.columns.end())
+    throw InputError("the run's history has no theta and thetadot columns (a WAP run's "
+                     "timeseries.csv has them)");
+  const std::vector<double>&t = run.t, &theta = th->second, &rate = om->second;
+  std::vector<double> need(t.size(), 0.0);
+  for (std::size_t k = 1; k + 1 < t.size(); ++k) {
+    // theta'' at t_k from thetadot by the three-point derivative on uneven spacing
+    const double a = t[k] - t[k - 1], b = t[k + 1] - t[k];
+    const double acc = (-b / (a * (a + b))) * rate[k - 1] + ((b - a) / (a * b)) * rate[k] +
+                       (a / (b * (a + b))) * rate[k + 1];
+    need[k] = p.I * acc + p.c * rate[k] + p.K * theta[k];
+  }
+  return need;
+}
+
+PitchResidual pitch_residual(const History& run, const History& moment,
+                             const PitchCoefficients& p, double t0, double t1) {
+  const auto cm = moment.columns.find("CM");
+  if (cm == moment.columns.end())
+    throw InputError("the moment's history has no CM column");
+  const std::vector<double> need = pitch_moment_needed(run, p);
+  PitchResidual out;
+  // the first and last samples have no central difference
+  out.t0 = std::max({t0, run.t[1], moment.t.front()});
+  out.t1 = std::min({t1, run.t[run.t.size() - 2], moment.t.back()});
+  double nn = 0, mm = 0, rr = 0;
+  for (std::size_t k = 1; k + 1 < run.t.size(); ++k) {
+    if (run.t[k] < out.t0 || run.t[k] > out.t1)
+      continue;
+    const double m = interp(moment.t, cm->second, run.t[k]);
+    nn += need[k] * need[k];
+    mm += m * m;
+    rr += (need[k] - m) * (need[k] - m);
+    ++out.samples;
+  }
+  if (out.samples < 3)
+    throw InputError("fewer than 3 samples of the run in the window [" + std::to_string(out.t0) +
+                     ", " + std::to_string(out.t1) + "] that both histories cover");
+  const double n = static_cast<double>(out.samples);
+  out.rms_needed = std::sqrt(nn / n);
+  out.rms_moment = std::sqrt(mm / n);
+  out.rms_residual = std::sqrt(rr / n);
   return out;
 }
 

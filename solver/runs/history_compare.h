@@ -10,10 +10,11 @@
 namespace wap {
 
 // A CSV with a header row (lines starting '#' skipped): t and any of CT (or CD, taken as
-// -CT), CL, CM (or CM_pivot, Cm_pivot). Throws InputError naming the file and line.
+// -CT), CL, CM (or CM_pivot, Cm_pivot), and a WAP run's theta and thetadot when it has them.
+// Throws InputError naming the file and line.
 struct History {
   std::vector<double> t;
-  std::map<std::string, std::vector<double>> columns; // "CT", "CL", "CM"
+  std::map<std::string, std::vector<double>> columns; // "CT", "CL", "CM", "theta", "thetadot"
 };
 History read_history(const std::string& path);
 
@@ -38,5 +39,28 @@ struct HistoryComparison {
 
 // Over [t0, t1] (clipped to what both cover); throws InputError when fewer than 3 samples.
 HistoryComparison compare_histories(const History& run, const History& ref, double t0, double t1);
+
+// The pitch equation I theta'' + c theta' + K theta = C_M checked on a run's own theta(t)
+// (its columns theta and thetadot; theta'' by central differences of thetadot) against the
+// moment of `moment`: the run itself (is it self-consistent?) or a reference on the same
+// motion (would the reference's moment drive this theta(t)?). The reference is interpolated
+// linearly onto the run's times, as in compare_histories.
+struct PitchCoefficients {
+  double I = 0, c = 0, K = 0;
+};
+struct PitchResidual {
+  double t0 = 0, t1 = 0;
+  std::size_t samples = 0;
+  double rms_needed = 0;   // rms of I theta'' + c theta' + K theta: the moment theta(t) needs
+  double rms_moment = 0;   // rms of the given C_M
+  double rms_residual = 0; // rms of (I theta'' + c theta' + K theta - C_M)
+  double relative() const { return rms_moment > 0 ? rms_residual / rms_moment : 0.0; }
+};
+// Over [t0, t1] clipped to what both cover; throws InputError when the run has no theta or
+// thetadot, `moment` no CM, or fewer than 3 samples fall in the window.
+PitchResidual pitch_residual(const History& run, const History& moment,
+                             const PitchCoefficients& p, double t0, double t1);
+// I theta'' + c theta' + K theta at the run's times (zero at the first and last sample).
+std::vector<double> pitch_moment_needed(const History& run, const PitchCoefficients& p);
 
 } // namespace wap

@@ -400,6 +400,7 @@ int run_wap(const CaseConfig& c, const fs::path& out, const RunControl& control)
   m["f_theta"] = s.f_theta;
   m["K"] = s.K;
   m["I"] = w.inertia;
+  m["damping"] = w.damping;
   m["period"] = s.period;
   m["transient"] = w.transient_periods * s.period;
   m["ramp_time"] = w.ramp_time;

@@ -1,0 +1,82 @@
+#include "error.h"
+#include "history_compare.h"
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <gtest/gtest.h>
+#include <numbers>
+
+using namespace wap;
+
+namespace {
+// theta = A sin(w t) on uneven steps, and the moment that drives it exactly.
+History harmonic_pitch(const PitchCoefficients& p, double A, double w) {
+  History h;
+  for (double t = 0.0, dt = 1e-3; t < 20.0; t += dt, dt = t < 10 ? 1e-3 : 2e-3) {
+    h.t.push_back(t);
+    h.columns["theta"].push_back(A * std::sin(w * t));
+    h.columns["thetadot"].push_back(A * w * std::cos(w * t));
+    h.columns["CM"].push_back((p.K - p.I * w * w) * A * std::sin(w * t) +
+                              p.c * A * w * std::cos(w * t));
+  }
+  return h;
+}
+} // namespace
+
+TEST(PitchResidual, ExactMomentLeavesOnlyTheDifferenceError) {
+  const PitchCoefficients p{0.28, 0.05, 3.0};
+  const double A = 0.3, w = 2 * std::numbers::pi * 0.4;
+  const History run = harmonic_pitch(p, A, w);
+  const PitchResidual r = pitch_residual(run, run, p, 2.0, 18.0);
+  EXPECT_GT(r.samples, 10000u);
+  // about the continuous rms (the window is not a whole number of periods)
+  const double rms = std::hypot(p.K - p.I * w * w, p.c * w) * A / std::sqrt(2.0);
+  EXPECT_NEAR(r.rms_moment / rms, 1.0, 0.02);
+  EXPECT_NEAR(r.rms_needed, r.rms_moment, 1e-5);
+  EXPECT_LT(r.relative(), 2e-5); // theta'' from thetadot: second order in the steps
+}
+
+TEST(PitchResidual, AReferenceMomentTenPercentStrongerIsOffByItsShare) {
+  const PitchCoefficients p{0.28, 0.0, 3.0};
+  const double w = 2 * std::numbers::pi * 0.3;
+  const History run = harmonic_pitch(p, 0.2, w);
+  History ref;
+  for (double t = 0.0; t <= 20.0; t += 0.01) { // coarser, as a reference file is
+    ref.t.push_back(t);
+    ref.columns["CM"].push_back(1.1 * (p.K - p.I * w * w) * 0.2 * std::sin(w * t));
+  }
+  const PitchResidual r = pitch_residual(run, ref, p, 0.0, 1e9);
+  EXPECT_NEAR(r.relative(), 0.1 / 1.1, 1e-3);
+  EXPECT_NEAR(r.rms_residual / r.rms_needed, 0.1, 1e-3);
+  EXPECT_GT(r.t0, 0.0); // the first sample has no central difference
+}
+
+TEST(PitchResidual, NeedsThetaAndAMoment) {
+  History forces;
+  forces.t = {0, 1, 2, 3};
+  forces.columns["CM"] = {0, 1, 0, -1};
+  EXPECT_THROW(pitch_residual(forces, forces, {}, 0, 3), InputError);
+  History run = harmonic_pitch({0.28, 0, 3}, 0.1, 1.0);
+  History no_cm;
+  no_cm.t = {0, 1};
+  no_cm.columns["CL"] = {0, 0};
+  EXPECT_THROW(pitch_residual(run, no_cm, {}, 0, 3), InputError);
+  EXPECT_THROW(pitch_residual(run, run, {}, 50, 60), InputError); // no overlap
+}
+
+TEST(ReadHistory, KeepsThetaColumnsOfAWapTimeseries) {
+  const auto path = std::filesystem::temp_directory_path() / "wap_history_theta.csv";
+  {
+    std::ofstream f(path);
+    f << "t,h,hdot,hddot,theta,thetadot,CT,CL,CM,cfl,iterations\n"
+         "0.1,0,0,0,0.01,0.2,0.1,0.5,0.02,0.3,1\n"
+         "0.2,0,0,0,0.03,0.25,0.2,0.6,0.03,0.3,1\n";
+  }
+  const History h = read_history(path.string());
+  ASSERT_EQ(h.columns.count("theta"), 1u);
+  EXPECT_DOUBLE_EQ(h.columns.at("thetadot")[1], 0.25);
+  EXPECT_DOUBLE_EQ(h.columns.at("CM")[0], 0.02);
+  EXPECT_EQ(h.columns.count("h"), 0u);
+  std::filesystem::remove(path);
+}
