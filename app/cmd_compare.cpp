@@ -6,6 +6,7 @@
 #include "commands.h"
 #include "error.h"
 #include "history_compare.h"
+#include "validation_section.h"
 
 #include <filesystem>
 #include <fstream>
@@ -111,8 +112,7 @@ Action add_compare(CLI::App& app) {
   auto o = std::make_shared<CompareOptions>();
   CLI::App* cmd = app.add_subcommand(
       "compare", "Compare a run's C_T, C_L, C_M histories with a reference CSV on the same motion");
-  cmd->add_option("run", o->run, "Run directory (its timeseries.csv) or a history CSV")
-      ->required();
+  cmd->add_option("run", o->run, "Run directory (its timeseries.csv) or a history CSV")->required();
   cmd->add_option("reference", o->reference, "Reference CSV: t and CT (or CD), CL, CM")
       ->required()
       ->check(CLI::ExistingFile);
@@ -132,12 +132,22 @@ Action add_compare(CLI::App& app) {
       run /= "timeseries.csv";
     if (o->pitch && !is_dir)
       throw InputError("--pitch needs a WAP run directory (its metrics.json and timeseries.csv), "
-                       "not the file " + o->run);
+                       "not the file " +
+                       o->run);
     const History a = read_history(run.string());
     const History b = read_history(o->reference);
     const HistoryComparison c = compare_histories(a, b, o->from, o->to);
     nlohmann::json j;
     j["run"] = run.string();
+    if (is_dir) { // the run's solver and grid, for the report's validation section
+      std::ifstream in(std::filesystem::path(o->run) / "metrics.json");
+      if (in) {
+        const nlohmann::json m = nlohmann::json::parse(in, nullptr, false);
+        const std::string grid = report::grid_description(m);
+        if (!grid.empty())
+          j["run_grid"] = grid;
+      }
+    }
     j["reference"] = o->reference;
     j["window"] = {c.t0, c.t1};
     j["samples"] = c.samples;
@@ -182,8 +192,8 @@ Action add_compare(CLI::App& app) {
       std::cout << j.dump(2) << "\n";
       return 0;
     }
-    std::cout << run.string() << " against " << o->reference << ", t in [" << num(c.t0, 4)
-              << ", " << num(c.t1, 4) << "], " << c.samples << " samples\n"
+    std::cout << run.string() << " against " << o->reference << ", t in [" << num(c.t0, 4) << ", "
+              << num(c.t1, 4) << "], " << c.samples << " samples\n"
               << "  qty   mean     (ref)     err      rms      (ref)    amplitude (ref)    err"
                  "      corr    rel.rms diff\n";
     for (const QuantityComparison& q : c.quantities) {

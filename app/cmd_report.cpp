@@ -30,7 +30,13 @@ Action add_report(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--signals", o->signals_case,
                   "Sea state whose h and theta are plotted (default: the first)");
-  return [dir, o]() {
+  auto compare = std::make_shared<std::vector<std::string>>();
+  cmd->add_option("--compare", *compare,
+                  "Another study of the same cases (another grid): its peaks join the "
+                  "validation section's table and figure (repeatable)")
+      ->check(CLI::ExistingDirectory);
+  return [dir, o, compare]() {
+    o->compare_studies.assign(compare->begin(), compare->end());
     std::cout << report::write_report(*dir, *o).string() << "\n";
     return 0;
   };

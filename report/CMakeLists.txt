@@ -7,7 +7,7 @@ file(READ ${WAP_REPORT_ASSETS}/check.js WAP_REPORT_SCRIPT)
 configure_file(report_assets.h.in ${CMAKE_CURRENT_BINARY_DIR}/report_assets.h @ONLY)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${WAP_REPORT_ASSETS}/page.html
   ${WAP_REPORT_ASSETS}/style.css ${WAP_REPORT_ASSETS}/check.js)
-add_library(wap_report STATIC page_template.cpp report.cpp)
+add_library(wap_report STATIC page_template.cpp report.cpp validation_section.cpp)
 target_include_directories(wap_report PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_include_directories(wap_report PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
 target_link_libraries(wap_report PUBLIC wap_render nlohmann_json::nlohmann_json)

@@ -5,6 +5,8 @@
 #include "chart_svg.h"
 #include "markup.h"
 #include "page_template.h"
+#include "report_tables.h"
+#include "validation_section.h"
 
 #include <algorithm>
 #include <cctype>
@@ -23,42 +25,6 @@ using render::FigureSpec;
 using render::Series;
 
 namespace {
-
-using Table = std::vector<std::map<std::string, std::string>>;
-
-Table read_csv(const fs::path& p) {
-  Table t;
-  std::ifstream in(p);
-  std::string line;
-  if (!std::getline(in, line))
-    return t;
-  std::vector<std::string> head;
-  {
-    std::stringstream s(line);
-    for (std::string c; std::getline(s, c, ',');)
-      head.push_back(c);
-  }
-  while (std::getline(in, line)) {
-    std::map<std::string, std::string> row;
-    std::stringstream s(line);
-    std::string c;
-    for (std::size_t k = 0; k < head.size() && std::getline(s, c, ','); ++k)
-      row[head[k]] = c;
-    t.push_back(row);
-  }
-  return t;
-}
-
-double num(const std::map<std::string, std::string>& r, const std::string& k) {
-  const auto it = r.find(k);
-  if (it == r.end() || it->second.empty())
-    return NAN;
-  try {
-    return std::stod(it->second);
-  } catch (...) {
-    return NAN;
-  }
-}
 
 struct Row {
   std::string id, ss, forcing, status;
@@ -181,6 +147,27 @@ static fs::path build_report(const fs::path& dir, const ReportOptions& o, Report
   for (const Row& r : rows)
     if (r.status != "finished")
       warnings.push_back(r.id + ": " + r.status);
+
+  // 0. Validation: first, so that a reader of every other figure knows its standing.
+  std::string validation_html;
+  {
+    const StudyStanding standing = read_study_standing(dir);
+    std::vector<StudyStanding> others;
+    for (const fs::path& other : o.compare_studies)
+      others.push_back(read_study_standing(other));
+    const std::vector<ReferenceComparison> references = read_reference_comparisons(dir, warnings);
+    const ValidationSection v = validation_section(standing, others, references);
+    sink.chart("validation_stw_ct", v.figure, "validation_stw_ct.png");
+    sink.text(out / "validation.csv", v.csv);
+    validation_html = v.html_before_figure +
+                      figure_html("validation_stw_ct", "validation_stw_ct.png", "validation.csv",
+                                  "Peak mean C_T per sea state against St_w: this study (bars: "
+                                  "its realizations' range)" +
+                                      std::string(others.empty() ? "" : ", the studies compared") +
+                                      " and the paper's peak values quoted in its text, with "
+                                      "the grid of each.") +
+                      v.html_after_figure;
+  }
 
   // 1. Spectra.
   for (std::size_t k = 0; k < sea_states.size(); ++k) {
@@ -431,8 +418,10 @@ static fs::path build_report(const fs::path& dir, const ReportOptions& o, Report
     paper.style = Series::Style::points;
     paper.color = render::palette(6);
     paper.marker = 5;
-    paper.x = {0.103, 0.16, 0.228, 0.437};
-    paper.y = {0.04, 0.17, 0.44, 1.86};
+    for (const PaperPeak& p : paper_peaks()) {
+      paper.x.push_back(p.St_w);
+      paper.y.push_back(p.CT);
+    }
     f6.series.push_back(paper);
     sink.chart("stw_ct", f6, "stw_ct.png");
     sink.text(out / "peaks.csv", csv.str());
@@ -573,7 +562,7 @@ static fs::path build_report(const fs::path& dir, const ReportOptions& o, Report
   content << "<p>" << rows.size() << " cases (" << sea_states.size()
           << " sea states). All quantities non-dimensional (C, U, C/U) unless stated. Figures "
              "are named by their label in the paper's source.</p>\n"
-          << body.str() << facts.str();
+          << validation_html << body.str() << facts.str();
   const std::string html = report_page(render::xml_escape(dir.filename().string()), content.str());
   sink.text(out / "index.html", html);
   return out / "index.html";
@@ -599,6 +588,8 @@ const std::vector<FigureKind>& figure_kinds() {
        "runs with a complete averaging period (and unimodal ones for the comparison)"},
       {"stw_ct", "peak C_T against St_w with the LEV model and the paper's values",
        "lev_model.csv; runs with a complete averaging period"},
+      {"validation_stw_ct", "peak C_T against St_w: the study (and any --compare studies) against the paper, by grid",
+       "runs with a complete averaging period"},
       {"stw_pitch_angle", "theta0 against St_w with the LEV model's theta0,opt",
        "lev_model.csv; runs with a complete averaging period"},
       {"vorticity_ss1a_rep", "the vorticity snapshot strip of the rendered run (a raster)",
@@ -656,7 +647,8 @@ std::vector<StudyFigure> study_figures(const fs::path& dir, const ReportOptions&
       f.panels.push_back(ct_of(ss));
     out.push_back(f);
   }
-  for (const char* key : {"ct_vs_ftheta", "unimodal_vs_bimodal_f", "stw_ct", "stw_pitch_angle"})
+  for (const char* key :
+       {"ct_vs_ftheta", "unimodal_vs_bimodal_f", "stw_ct", "stw_pitch_angle", "validation_stw_ct"})
     if (chart(key))
       out.push_back({key, {*chart(key)}, 1, {}});
   for (const auto& [key, png] : got.rasters) {

@@ -18,6 +18,8 @@ struct DesignScales {
 struct ReportOptions {
   DesignScales design;
   std::string signals_case; // sea state whose h, theta are plotted ("" = the first)
+  // Other studies of the same cases (on other grids) whose peaks the validation section shows
+  std::vector<std::filesystem::path> compare_studies;
   std::string version = "0.1.0";
 };
 

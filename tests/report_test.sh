@@ -46,7 +46,7 @@ check "movie lasts frames / 30 fps ($duration s)" $?
 "$WAP" report "$tmp/s" > "$tmp/report.log" 2>&1
 check "report exit 0" $?
 index="$tmp/s/report/index.html"
-for fig in ss_characterization signals_ss1a vorticity_ss1a_rep ss2_spectrum_Ct unimodal_vs_bimodal_f stw_ct stw_pitch_angle 'id="design"' 'id="facts"'; do
+for fig in ss_characterization signals_ss1a vorticity_ss1a_rep ss2_spectrum_Ct unimodal_vs_bimodal_f stw_ct stw_pitch_angle validation_stw_ct 'id="validation"' 'id="design"' 'id="facts"'; do
   grep -q "$fig" "$index"; check "report has $fig" $?
 done
 missing=0

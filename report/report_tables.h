@@ -1,0 +1,51 @@
+#pragma once
+// The CSV and number readers the report's sections share (a study's summary.csv, its sea
+// states' spectra): forgiving by design, a missing file is an empty table, a missing or
+// malformed cell NaN, since the report shows what a study has and says what it lacks.
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace wap::report {
+
+using Table = std::vector<std::map<std::string, std::string>>;
+
+inline Table read_csv(const std::filesystem::path& p) {
+  Table t;
+  std::ifstream in(p);
+  std::string line;
+  if (!std::getline(in, line))
+    return t;
+  std::vector<std::string> head;
+  {
+    std::stringstream s(line);
+    for (std::string c; std::getline(s, c, ',');)
+      head.push_back(c);
+  }
+  while (std::getline(in, line)) {
+    std::map<std::string, std::string> row;
+    std::stringstream s(line);
+    std::string c;
+    for (std::size_t k = 0; k < head.size() && std::getline(s, c, ','); ++k)
+      row[head[k]] = c;
+    t.push_back(row);
+  }
+  return t;
+}
+
+inline double num(const std::map<std::string, std::string>& r, const std::string& k) {
+  const auto it = r.find(k);
+  if (it == r.end() || it->second.empty())
+    return NAN;
+  try {
+    return std::stod(it->second);
+  } catch (...) {
+    return NAN;
+  }
+}
+
+} // namespace wap::report

@@ -1,0 +1,110 @@
+#include "validation_section.h"
+
+#include <filesystem>
+#include <fstream>
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+#include <stdexcept>
+
+using namespace wap::report;
+namespace fs = std::filesystem;
+
+namespace {
+void write(const fs::path& p, const std::string& text) {
+  fs::create_directories(p.parent_path());
+  std::ofstream(p) << text;
+}
+// A study of SS2 at f 3 and 5, two realizations each, on one O-grid; a failed case.
+fs::path fake_study(const std::string& name, int around, double scale) {
+  const fs::path d = fs::temp_directory_path() / name;
+  fs::remove_all(d);
+  std::string csv = "case,sea_state,forcing,lambda_E,St_w,f_eff,f_ratio,K,realization,CT_mean,"
+                    "theta0,n_cycles,status,reason\n";
+  const struct {
+    const char* id;
+    double f, ct, th;
+    int r;
+  } runs[] = {{"SS2_bimodal_f3_R1", 3, 0.20, 0.50, 1},
+              {"SS2_bimodal_f3_R2", 3, 0.22, 0.52, 2},
+              {"SS2_bimodal_f5_R1", 5, 0.30, 0.36, 1},
+              {"SS2_bimodal_f5_R2", 5, 0.26, 0.34, 2}};
+  for (const auto& r : runs) {
+    csv += std::string(r.id) + ",SS2,bimodal,1,0.2279,0.105," + std::to_string(r.f) + ",3," +
+           std::to_string(r.r) + "," + std::to_string(scale * r.ct) + "," + std::to_string(r.th) +
+           ",1,finished,\n";
+    write(d / "runs" / r.id / "metrics.json", nlohmann::json{{"solver", "ogrid"},
+                                                             {"nx", around},
+                                                             {"ny", 253},
+                                                             {"convection", "upwind3 flux"},
+                                                             {"lev_theta0_opt", 0.311}}
+                                                  .dump());
+  }
+  csv += "SS2_bimodal_f8_R1,SS2,bimodal,1,0.2279,0.105,8,3,1,,,0,failed,exit 1\n";
+  write(d / "summary.csv", csv);
+  return d;
+}
+} // namespace
+
+TEST(ValidationSection, PeaksPerSeaStateAgainstThePaper) {
+  const fs::path d = fake_study("wap_validation_study", 256, 1.0);
+  const StudyStanding s = read_study_standing(d);
+  EXPECT_EQ(s.runs, 4); // the failed case is not counted
+  ASSERT_EQ(s.grids.size(), 1u);
+  EXPECT_EQ(s.grids[0], "O-grid 256 round x 253 across, upwind3 flux");
+  ASSERT_EQ(s.peaks.size(), 1u);
+  const StudyPeak& p = s.peaks[0];
+  EXPECT_DOUBLE_EQ(p.f_ratio, 5.0); // mean 0.28 against 0.21 at f 3
+  EXPECT_NEAR(p.CT, 0.28, 1e-6);
+  EXPECT_NEAR(p.CT_min, 0.26, 1e-6);
+  EXPECT_NEAR(p.CT_max, 0.30, 1e-6);
+  EXPECT_NEAR(p.theta0, 0.35, 1e-6);
+  EXPECT_EQ(p.realizations, 2);
+  EXPECT_DOUBLE_EQ(paper_peak_ct(p.St_w), 0.44);
+  EXPECT_TRUE(std::isnan(paper_peak_ct(0.3)));
+
+  const fs::path coarse = fake_study("wap_validation_study_coarse", 192, 0.9);
+  const ValidationSection v = validation_section(s, {read_study_standing(coarse)}, {});
+  EXPECT_NE(v.html_before_figure.find("0.64"), std::string::npos) << "ratio 0.28 / 0.44";
+  EXPECT_NE(v.html_before_figure.find("O-grid 192 round"), std::string::npos);
+  EXPECT_NE(v.html_after_figure.find("--json-file"), std::string::npos) << "how to add one";
+  ASSERT_EQ(v.figure.series.size(), 3u); // the paper, the compared study, this study
+  EXPECT_EQ(v.figure.series.back().label, "O-grid 256 round x 253 across, upwind3 flux");
+  EXPECT_NEAR(v.figure.series[1].y[0], 0.9 * 0.28, 1e-6);
+  EXPECT_NE(v.csv.find("SS2,0.2279,5,0.28"), std::string::npos) << v.csv;
+  fs::remove_all(d);
+  fs::remove_all(coarse);
+}
+
+TEST(ValidationSection, ReadsCompareResultsAndNotesTheRest) {
+  const fs::path d = fake_study("wap_validation_refs", 256, 1.0);
+  nlohmann::json j = {{"run", "runs/SS2_bimodal_f5_R1/timeseries.csv"},
+                      {"reference", "replay_g1.csv"},
+                      {"run_grid", "O-grid 256 round x 253 across, upwind3 flux"},
+                      {"window", {10.0, 75.0}},
+                      {"CT", {{"mean_error", 0.043}, {"rel_rms_diff", 0.17}}},
+                      {"CM", {{"amplitude_error", -0.02}, {"rel_rms_diff", 0.38}}},
+                      {"pitch",
+                       {{"with_run_moment", {{"relative", 0.023}}},
+                        {"with_reference_moment", {{"relative", 0.081}}}}}};
+  write(d / "validation" / "replay.json", j.dump());
+  write(d / "validation" / "junk.json", "{\"not\": 1}");
+  write(d / "validation" / "notes.txt", "ignored");
+  std::vector<std::string> notes;
+  const auto refs = read_reference_comparisons(d, notes);
+  ASSERT_EQ(refs.size(), 1u);
+  ASSERT_EQ(notes.size(), 1u);
+  EXPECT_NE(notes[0].find("junk.json"), std::string::npos);
+  EXPECT_EQ(refs[0].name, "replay");
+  EXPECT_TRUE(refs[0].CT.present);
+  EXPECT_FALSE(refs[0].CL.present);
+  EXPECT_DOUBLE_EQ(refs[0].pitch_with_reference, 0.081);
+  const ValidationSection v = validation_section(read_study_standing(d), {}, refs);
+  for (const char* want : {"+4.3 %", "-2.0 %", "0.38", "2.3 % / 8.1 %", "[10, 75]"})
+    EXPECT_NE(v.html_after_figure.find(want), std::string::npos) << want;
+  fs::remove_all(d);
+}
+
+TEST(ValidationSection, ANonStudyIsAnError) {
+  EXPECT_THROW(read_study_standing(fs::temp_directory_path() / "wap_no_such_study"),
+               std::runtime_error);
+}
