@@ -55,8 +55,7 @@ int bench_ogrid(const BenchOptions& o) {
   spec.around = o.around;
   OGridFlowParams p;
   p.nu = 1e-4;
-  p.advection_form =
-      o.advection_form == "flux" ? OGridAdvectionForm::flux : OGridAdvectionForm::advective;
+  p.advection_form = ogrid_advection_form(o.advection_form);
   const OGrid g(spec);
   p.dt = ogrid_stable_dt(g, p.nu, 3.0, 0.2);
   const auto pose_at = bench_pose;
@@ -195,7 +194,7 @@ Action add_bench(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--advection-form", o->advection_form,
                   "ogrid: the advective term at the nodes (advective) or as face fluxes (flux)")
-      ->check(CLI::IsMember({"advective", "flux"}))
+      ->check(CLI::IsMember(ogrid_form_names()))
       ->capture_default_str();
   cmd->add_flag("--render", o->render,
                 "Time the vorticity renderer (frames/s) instead of the solver");

@@ -115,18 +115,12 @@ FlowCase read_flow_case(TableReader& root) {
     g.far_field = o.number("far_field", g.far_field, {2.0, 1000.0});
     g.outer_from = o.number("outer_from", g.outer_from, {0.01, 1000.0});
     g.outer_growth = o.number("outer_growth", g.outer_growth, {1.0, 1.5});
-    auto order = [&](const std::string& key, int fallback) {
-      return o.text(key, fallback == 2 ? "upwind2" : "upwind3", {"upwind3", "upwind2"}) == "upwind2"
-                 ? 2
-                 : 3;
-    };
-    int across = c.ogrid_advection_across, along = c.ogrid_advection_along;
+    std::string across = c.ogrid_advection_across, along = c.ogrid_advection_along;
     if (o.has("advection"))
-      across = along = order("advection", 3);
-    c.ogrid_advection_across = order("advection_across", across);
-    c.ogrid_advection_along = order("advection_along", along);
-    c.ogrid_advection_form =
-        o.text("advection_form", c.ogrid_advection_form, {"flux", "advective"});
+      across = along = o.text("advection", across, ogrid_upwind_names());
+    c.ogrid_advection_across = o.text("advection_across", across, ogrid_upwind_names());
+    c.ogrid_advection_along = o.text("advection_along", along, ogrid_upwind_names());
+    c.ogrid_advection_form = o.text("advection_form", c.ogrid_advection_form, ogrid_form_names());
     c.ogrid_sample_dx = o.number("sample_dx", c.ogrid_sample_dx, {1e-4, 1.0});
     o.finish();
     if (c.solver == "ogrid") {
@@ -245,18 +239,16 @@ void write_flow_case(const FlowCase& c, toml::table& root) {
                                             {"solver", c.solver},
                                             {"frame", c.frame}});
   if (c.solver == "ogrid")
-    root.insert_or_assign(
-        "ogrid",
-        toml::table{{"around", c.ogrid.around},
-                    {"wall_spacing", c.ogrid.wall_spacing},
-                    {"growth", c.ogrid.growth},
-                    {"aspect", c.ogrid.aspect},
-                    {"far_field", c.ogrid.far_field},
-                    {"outer_from", c.ogrid.outer_from},
-                    {"outer_growth", c.ogrid.outer_growth},
-                    {"advection_across", c.ogrid_advection_across == 2 ? "upwind2" : "upwind3"},
-                    {"advection_along", c.ogrid_advection_along == 2 ? "upwind2" : "upwind3"},
-                    {"sample_dx", c.ogrid_sample_dx}});
+    root.insert_or_assign("ogrid", toml::table{{"around", c.ogrid.around},
+                                               {"wall_spacing", c.ogrid.wall_spacing},
+                                               {"growth", c.ogrid.growth},
+                                               {"aspect", c.ogrid.aspect},
+                                               {"far_field", c.ogrid.far_field},
+                                               {"outer_from", c.ogrid.outer_from},
+                                               {"outer_growth", c.ogrid.outer_growth},
+                                               {"advection_across", c.ogrid_advection_across},
+                                               {"advection_along", c.ogrid_advection_along},
+                                               {"sample_dx", c.ogrid_sample_dx}});
   root.insert_or_assign("domain", toml::table{{"x_min", c.x_min},
                                               {"x_max", c.x_max},
                                               {"y_min", c.y_min},
@@ -328,10 +320,9 @@ Grid make_grid(const FlowCase& c) {
 }
 
 void apply_ogrid_scheme(const FlowCase& c, OGridFlowParams& p) {
-  p.advection_across = c.ogrid_advection_across;
-  p.advection_along = c.ogrid_advection_along;
-  p.advection_form =
-      c.ogrid_advection_form == "flux" ? OGridAdvectionForm::flux : OGridAdvectionForm::advective;
+  p.advection_across = ogrid_upwind_order(c.ogrid_advection_across);
+  p.advection_along = ogrid_upwind_order(c.ogrid_advection_along);
+  p.advection_form = ogrid_advection_form(c.ogrid_advection_form);
 }
 
 OGridSpec make_ogrid_spec(const FlowCase& c) {

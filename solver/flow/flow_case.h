@@ -45,7 +45,7 @@ struct FlowCase {
   OGridSpec ogrid;
   // [ogrid] advection = "upwind3" | "upwind2" sets both directions; advection_across (xi) and
   // advection_along (eta) override one each.
-  int ogrid_advection_across = 3, ogrid_advection_along = 3;
+  std::string ogrid_advection_across = "upwind3", ogrid_advection_along = "upwind3";
   std::string ogrid_advection_form = "flux"; // [ogrid] advection_form: flux | advective
   double ogrid_sample_dx = 0.01; // spacing of the field snapshots sampled from the O-grid
   // [domain]

@@ -70,10 +70,40 @@ double ogrid_ab2_cfl_limit(const OGridFlowParams& p) {
   return std::min(ogrid_ab2_cfl_limit(p.advection_across), ogrid_ab2_cfl_limit(p.advection_along));
 }
 
+const std::vector<std::string>& ogrid_upwind_names() {
+  static const std::vector<std::string> names = {"upwind3", "upwind2"};
+  return names;
+}
+
+const std::vector<std::string>& ogrid_form_names() {
+  static const std::vector<std::string> names = {"flux", "advective"};
+  return names;
+}
+
+int ogrid_upwind_order(const std::string& name) {
+  if (name == "upwind3")
+    return 3;
+  if (name == "upwind2")
+    return 2;
+  throw std::invalid_argument("O-grid: unknown upwinding '" + name + "' (upwind3, upwind2)");
+}
+
+std::string ogrid_upwind_name(int order) {
+  if (order != 2 && order != 3)
+    throw std::invalid_argument("O-grid: the advection orders must be 2 or 3");
+  return order == 2 ? "upwind2" : "upwind3";
+}
+
+OGridAdvectionForm ogrid_advection_form(const std::string& name) {
+  if (name == "flux")
+    return OGridAdvectionForm::flux;
+  if (name == "advective")
+    return OGridAdvectionForm::advective;
+  throw std::invalid_argument("O-grid: unknown advection form '" + name + "' (flux, advective)");
+}
+
 std::string ogrid_advection_name(const OGridFlowParams& p) {
-  auto name = [](int order) {
-    return order == 2 ? std::string("upwind2") : std::string("upwind3");
-  };
+  const auto name = ogrid_upwind_name;
   const std::string form = p.advection_form == OGridAdvectionForm::flux ? " flux" : "";
   if (p.advection_across == p.advection_along)
     return name(p.advection_across) + form;

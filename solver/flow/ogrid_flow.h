@@ -80,6 +80,16 @@ double ogrid_stable_dt(const OGrid& g, double nu, double u_max, double cfl);
 double ogrid_ab2_cfl_limit(int advection_order);
 double ogrid_ab2_cfl_limit(const OGridFlowParams& p);
 
+// The names case files give the O-grid's schemes, the default first: the upwinding of each
+// direction ("upwind3" third order, "upwind2" second) and the form of the advective term.
+const std::vector<std::string>& ogrid_upwind_names();
+const std::vector<std::string>& ogrid_form_names();
+// "upwind3" -> 3, "upwind2" -> 2, and back; "flux" / "advective" -> the form. A name not in
+// the lists above throws std::invalid_argument (the readers check them first).
+int ogrid_upwind_order(const std::string& name);
+std::string ogrid_upwind_name(int order);
+OGridAdvectionForm ogrid_advection_form(const std::string& name);
+
 // The scheme's name for logs and metrics: "upwind3", "upwind2", or
 // "upwind2-across/upwind3-along" when the directions differ; " flux" appended for the flux form.
 std::string ogrid_advection_name(const OGridFlowParams& p);

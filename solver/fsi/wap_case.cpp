@@ -37,9 +37,9 @@ WapConfig read_wap_config(TableReader& root) {
     if (c.around % 2 != 0)
       throw InputError(s.where("around") + " must be even (a real FFT round the foil)");
     c.wall_spacing = s.number("wall_spacing", c.wall_spacing, {0.0, 0.2});
-    c.advection_across = s.text("advection_across", c.advection_across, {"upwind3", "upwind2"});
-    c.advection_along = s.text("advection_along", c.advection_along, {"upwind3", "upwind2"});
-    c.advection_form = s.text("advection_form", c.advection_form, {"flux", "advective"});
+    c.advection_across = s.text("advection_across", c.advection_across, ogrid_upwind_names());
+    c.advection_along = s.text("advection_along", c.advection_along, ogrid_upwind_names());
+    c.advection_form = s.text("advection_form", c.advection_form, ogrid_form_names());
     c.heave_box = s.number("heave_box", c.heave_box, {0.5, 6.0});
     c.re = s.number("re", c.re, {1.0, 1e7});
     c.dx = s.number("dx", c.dx, {0.0, 0.5});
@@ -175,8 +175,8 @@ WapSetup make_wap_setup(const WaveConfig& waves, const WapConfig& w) {
     f.ogrid.around = w.around > 0 ? w.around : po.around;
     f.ogrid.wall_spacing = w.wall_spacing > 0 ? w.wall_spacing : po.wall_spacing;
     f.ogrid.far_field = 20.0;
-    f.ogrid_advection_across = w.advection_across == "upwind2" ? 2 : 3;
-    f.ogrid_advection_along = w.advection_along == "upwind2" ? 2 : 3;
+    f.ogrid_advection_across = w.advection_across;
+    f.ogrid_advection_along = w.advection_along;
     f.ogrid_advection_form = w.advection_form;
     return s; // the Cartesian domain and box below do not apply
   }

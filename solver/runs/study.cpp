@@ -87,9 +87,9 @@ StudyConfig parse_study(std::string_view text, const std::string& origin) {
   w.around = static_cast<int>(study.integer("around", w.around, 0, 8192));
   if (w.around % 2 != 0)
     throw InputError(study.where("around") + " must be even (a real FFT round the foil)");
-  w.advection_across = study.text("advection_across", w.advection_across, {"upwind3", "upwind2"});
-  w.advection_along = study.text("advection_along", w.advection_along, {"upwind3", "upwind2"});
-  w.advection_form = study.text("advection_form", w.advection_form, {"flux", "advective"});
+  w.advection_across = study.text("advection_across", w.advection_across, ogrid_upwind_names());
+  w.advection_along = study.text("advection_along", w.advection_along, ogrid_upwind_names());
+  w.advection_form = study.text("advection_form", w.advection_form, ogrid_form_names());
   w.transient_periods = study.number("transient_periods", w.transient_periods, {0.0, 1000.0});
   w.averaging_periods =
       static_cast<int>(study.integer("averaging_periods", w.averaging_periods, 1, 1000));

@@ -210,7 +210,8 @@ TEST(ConfigReader, OGridAdvectionPerDirection) {
   const std::string head = "[flow]\nsolver = 'ogrid'\n[body]\nshape = 'ellipse'\n[ogrid]\n";
   auto orders = [&](const std::string& keys) {
     const CaseConfig c = parse_case(head + keys, "x.toml");
-    return std::pair{c.flow->ogrid_advection_across, c.flow->ogrid_advection_along};
+    return std::pair{ogrid_upwind_order(c.flow->ogrid_advection_across),
+                     ogrid_upwind_order(c.flow->ogrid_advection_along)};
   };
   EXPECT_EQ(orders(""), std::pair(3, 3));
   EXPECT_EQ(orders("advection = 'upwind2'\n"), std::pair(2, 2));
@@ -221,9 +222,21 @@ TEST(ConfigReader, OGridAdvectionPerDirection) {
   std::ostringstream resolved;
   resolved << to_toml(c);
   const CaseConfig again = parse_case(resolved.str(), "resolved.toml");
-  EXPECT_EQ(again.flow->ogrid_advection_across, 2);
-  EXPECT_EQ(again.flow->ogrid_advection_along, 3);
+  EXPECT_EQ(again.flow->ogrid_advection_across, "upwind2");
+  EXPECT_EQ(again.flow->ogrid_advection_along, "upwind3");
   const std::string e = error_of(head + "advection_along = 'upwind1'\n");
   EXPECT_NE(e.find("ogrid.advection_along"), std::string::npos) << e;
   EXPECT_NE(e.find("upwind2"), std::string::npos) << e;
+}
+
+// One mapping between the scheme names of case files and the solver's parameters.
+TEST(ConfigReader, OGridSchemeNamesMapOneToOne) {
+  for (const std::string& name : ogrid_upwind_names())
+    EXPECT_EQ(ogrid_upwind_name(ogrid_upwind_order(name)), name);
+  EXPECT_EQ(ogrid_upwind_names().front(), "upwind3"); // the default first
+  EXPECT_EQ(ogrid_advection_form(ogrid_form_names().front()), OGridAdvectionForm::flux);
+  EXPECT_EQ(ogrid_advection_form("advective"), OGridAdvectionForm::advective);
+  EXPECT_THROW(ogrid_upwind_order("upwind1"), std::invalid_argument);
+  EXPECT_THROW(ogrid_upwind_name(4), std::invalid_argument);
+  EXPECT_THROW(ogrid_advection_form("conservative"), std::invalid_argument);
 }
