@@ -248,6 +248,7 @@ void write_flow_case(const FlowCase& c, toml::table& root) {
                                                {"outer_growth", c.ogrid.outer_growth},
                                                {"advection_across", c.ogrid_advection_across},
                                                {"advection_along", c.ogrid_advection_along},
+                                               {"advection_form", c.ogrid_advection_form},
                                                {"sample_dx", c.ogrid_sample_dx}});
   root.insert_or_assign("domain", toml::table{{"x_min", c.x_min},
                                               {"x_max", c.x_max},

@@ -218,12 +218,14 @@ TEST(ConfigReader, OGridAdvectionPerDirection) {
   EXPECT_EQ(orders("advection_across = 'upwind2'\n"), std::pair(2, 3));
   EXPECT_EQ(orders("advection_along = 'upwind2'\n"), std::pair(3, 2));
   EXPECT_EQ(orders("advection_along = 'upwind3'\nadvection = 'upwind2'\n"), std::pair(2, 3));
-  const CaseConfig c = parse_case(head + "advection_across = 'upwind2'\n", "x.toml");
+  const CaseConfig c =
+      parse_case(head + "advection_across = 'upwind2'\nadvection_form = 'advective'\n", "x.toml");
   std::ostringstream resolved;
   resolved << to_toml(c);
   const CaseConfig again = parse_case(resolved.str(), "resolved.toml");
   EXPECT_EQ(again.flow->ogrid_advection_across, "upwind2");
   EXPECT_EQ(again.flow->ogrid_advection_along, "upwind3");
+  EXPECT_EQ(again.flow->ogrid_advection_form, "advective"); // the resolved case keeps the form
   const std::string e = error_of(head + "advection_along = 'upwind1'\n");
   EXPECT_NE(e.find("ogrid.advection_along"), std::string::npos) << e;
   EXPECT_NE(e.find("upwind2"), std::string::npos) << e;
