@@ -284,117 +284,127 @@ void OGridFlow::start_impulsively(const Pose& pose) {
     omega_[i] += psi_b_ * (-wall_curvature(1.0, phi_[i + n]) / grid_.h2(i));
 }
 
-double OGridFlow::rhs(std::vector<double>& r) const {
+// The advective form: at each node the index velocities from central differences of psi
+// times the upwinded derivatives of omega (kept for comparison: not conservative).
+template <class Across, class Along> double OGridFlow::advective_rhs(std::vector<double>& r) const {
   const int n = grid_.n(), m = grid_.m();
   const double de = grid_.d_eta(), ide2 = 1.0 / (de * de), nu = params_.nu;
-  // One loop per pair of schemes (a functor type each, so the stencils are inlined).
-  auto sweep = [&](auto across, auto along) {
-    double cfl = 0.0;
+  const Across across{};
+  const Along along{};
+  double cfl = 0.0;
 #pragma omp parallel for reduction(max : cfl) schedule(static)
-    for (int j = 1; j < m; ++j) {
-      const double inv_dxi = 1.0 / grid_.dxi_dj(j);
-      const double* w = omega_.data() + static_cast<std::size_t>(n) * j;
-      const double* p = psi_.data() + static_cast<std::size_t>(n) * j;
-      for (int i = 0; i < n; ++i) {
-        const int ip = i + 1 == n ? 0 : i + 1, im = i == 0 ? n - 1 : i - 1;
-        const int ip2 = ip + 1 == n ? 0 : ip + 1, im2 = im == 0 ? n - 1 : im - 1;
-        const int k = i + n * j;
-        const double ih2 = inv_h2_[k];
-        const double psi_eta = (p[ip] - p[im]) / (2.0 * de);
-        const double psi_j = 0.5 * (p[i + n] - p[i - n]);
-        const double Uz = psi_eta * ih2 * inv_dxi; // d(index j)/dt
-        const double Ue = -psi_j * ih2 * inv_dxi;  // d(eta)/dt
-        double dz;
-        if (j == 1 && Uz > 0)
-          dz = 0.5 * (w[i + n] - w[i - n]);
-        else if (j == m - 1 && Uz < 0)
-          dz = w[i + n] - w[i];
-        else
-          dz = across(Uz, j >= 2 ? w[i - 2 * n] : 0.0, w[i - n], w[i], w[i + n],
-                      j <= m - 2 ? w[i + 2 * n] : 0.0);
-        const double de_w = along(Ue, w[im2], w[im], w[i], w[ip], w[ip2]) / de;
-        const double d2_eta = (w[ip] - 2.0 * w[i] + w[im]) * ide2;
-        r[k] = -(Uz * dz + Ue * de_w) + nu * ih2 * d2_eta;
-        cfl = std::max(cfl, std::abs(Uz) + std::abs(Ue) / de);
-      }
+  for (int j = 1; j < m; ++j) {
+    const double inv_dxi = 1.0 / grid_.dxi_dj(j);
+    const double* w = omega_.data() + static_cast<std::size_t>(n) * j;
+    const double* p = psi_.data() + static_cast<std::size_t>(n) * j;
+    for (int i = 0; i < n; ++i) {
+      const int ip = i + 1 == n ? 0 : i + 1, im = i == 0 ? n - 1 : i - 1;
+      const int ip2 = ip + 1 == n ? 0 : ip + 1, im2 = im == 0 ? n - 1 : im - 1;
+      const int k = i + n * j;
+      const double ih2 = inv_h2_[k];
+      const double psi_eta = (p[ip] - p[im]) / (2.0 * de);
+      const double psi_j = 0.5 * (p[i + n] - p[i - n]);
+      const double Uz = psi_eta * ih2 * inv_dxi; // d(index j)/dt
+      const double Ue = -psi_j * ih2 * inv_dxi;  // d(eta)/dt
+      double dz;
+      if (j == 1 && Uz > 0)
+        dz = 0.5 * (w[i + n] - w[i - n]);
+      else if (j == m - 1 && Uz < 0)
+        dz = w[i + n] - w[i];
+      else
+        dz = across(Uz, j >= 2 ? w[i - 2 * n] : 0.0, w[i - n], w[i], w[i + n],
+                    j <= m - 2 ? w[i + 2 * n] : 0.0);
+      const double de_w = along(Ue, w[im2], w[im], w[i], w[ip], w[ip2]) / de;
+      const double d2_eta = (w[ip] - 2.0 * w[i] + w[im]) * ide2;
+      r[k] = -(Uz * dz + Ue * de_w) + nu * ih2 * d2_eta;
+      cfl = std::max(cfl, std::abs(Uz) + std::abs(Ue) / de);
     }
-    return cfl;
-  };
-  // The flux (conservative) form: the cell of node (i, j) spans half an index each way; the
-  // volume flux through a face is the difference of psi at its two corners (each the mean of
-  // four nodes), so the fluxes out of every cell sum to zero exactly and the advection moves
-  // vorticity between cells without making or losing any, also where the velocity varies
-  // over a stencil (next to the wall, in a vortex eruption).
-  auto flux_sweep = [&](auto across, auto along) {
-  // Pass 1, per face line jf + 1/2 (between lines jf and jf + 1, jf = 0 .. M-1): psi at its
-  // corners (i + 1/2, jf + 1/2) and the vorticity flux through its faces towards +j. Each
-  // face is computed once, so the two cells that share it see the same flux.
+  }
+  return cfl;
+}
+
+// The flux (conservative) form: the cell of node (i, j) spans half an index each way; the
+// volume flux through a face is the difference of psi at its two corners (each the mean of
+// four nodes), so the fluxes out of every cell sum to zero exactly and the advection moves
+// vorticity between cells without making or losing any, also where the velocity varies
+// over a stencil (next to the wall, in a vortex eruption).
+template <class Across, class Along> double OGridFlow::flux_rhs(std::vector<double>& r) const {
+  const int n = grid_.n(), m = grid_.m();
+  const double de = grid_.d_eta(), ide2 = 1.0 / (de * de), nu = params_.nu;
+  const Across across{};
+  const Along along{};
+// Pass 1, per face line jf + 1/2 (between lines jf and jf + 1, jf = 0 .. M-1): psi at its
+// corners (i + 1/2, jf + 1/2) and the vorticity flux through its faces towards +j. Each
+// face is computed once, so the two cells that share it see the same flux.
 #pragma omp parallel for schedule(static)
-    for (int jf = 0; jf < m; ++jf) {
-      const double* q = psi_.data() + static_cast<std::size_t>(n) * jf;
-      const double* c = omega_.data() + static_cast<std::size_t>(n) * jf;
-      double* corner = corner_.data() + static_cast<std::size_t>(n) * jf;
-      double* flux_j = face_flux_.data() + static_cast<std::size_t>(n) * jf;
-      for (int i = 0; i < n; ++i) {
-        const int ip = i + 1 == n ? 0 : i + 1;
-        corner[i] = 0.25 * ((q[i] + q[ip]) + (q[i + n] + q[ip + n]));
-      }
-      for (int i = 0; i < n; ++i) {
-        const double f = corner[i] - corner[i == 0 ? n - 1 : i - 1]; // volume flux
-        double value;
-        if (jf == 0) // the wall face: central where the flow leaves the wall
-          value = f > 0 ? 0.5 * (c[i] + c[i + n]) : across(f, 0.0, c[i], c[i + n], c[i + 2 * n]);
-        else if (jf == m - 1) // the far-field face: upwind from the far field
-          value = f < 0 ? c[i + n] : across(f, c[i - n], c[i], c[i + n], 0.0);
-        else
-          value = across(f, c[i - n], c[i], c[i + n], c[i + 2 * n]);
-        flux_j[i] = f * value;
-      }
+  for (int jf = 0; jf < m; ++jf) {
+    const double* q = psi_.data() + static_cast<std::size_t>(n) * jf;
+    const double* c = omega_.data() + static_cast<std::size_t>(n) * jf;
+    double* corner = corner_.data() + static_cast<std::size_t>(n) * jf;
+    double* flux_j = face_flux_.data() + static_cast<std::size_t>(n) * jf;
+    for (int i = 0; i < n; ++i) {
+      const int ip = i + 1 == n ? 0 : i + 1;
+      corner[i] = 0.25 * ((q[i] + q[ip]) + (q[i + n] + q[ip + n]));
     }
-    // Pass 2, per node: the faces along the line (each computed once, carried to the next
-    // node), the net flux out of the cell, the diffusion along.
-    double cfl = 0.0;
+    for (int i = 0; i < n; ++i) {
+      const double f = corner[i] - corner[i == 0 ? n - 1 : i - 1]; // volume flux
+      double value;
+      if (jf == 0) // the wall face: central where the flow leaves the wall
+        value = f > 0 ? 0.5 * (c[i] + c[i + n]) : across(f, 0.0, c[i], c[i + n], c[i + 2 * n]);
+      else if (jf == m - 1) // the far-field face: upwind from the far field
+        value = f < 0 ? c[i + n] : across(f, c[i - n], c[i], c[i + n], 0.0);
+      else
+        value = across(f, c[i - n], c[i], c[i + n], c[i + 2 * n]);
+      flux_j[i] = f * value;
+    }
+  }
+  // Pass 2, per node: the faces along the line (each computed once, carried to the next
+  // node), the net flux out of the cell, the diffusion along.
+  double cfl = 0.0;
 #pragma omp parallel for reduction(max : cfl) schedule(static)
-    for (int j = 1; j < m; ++j) {
-      const double inv_vol = 1.0 / (grid_.dxi_dj(j) * de);
-      const double* w = omega_.data() + static_cast<std::size_t>(n) * j;
-      const double* up = corner_.data() + static_cast<std::size_t>(n) * j;
-      const double* down = up - n;
-      const double* flux_up = face_flux_.data() + static_cast<std::size_t>(n) * j;
-      const double* flux_down = flux_up - n;
-      // face i + 1/2: the flux towards +eta times the upwinded value
-      auto face_along = [&](int im, int i, int ip, int ip2) {
-        const double g = -(up[i] - down[i]);
-        return g * along(g, w[im], w[i], w[ip], w[ip2]);
-      };
-      double left_flux = face_along(n - 2, n - 1, 0, 1);
-      for (int i = 0; i < n; ++i) {
-        const int ip = i + 1 == n ? 0 : i + 1, im = i == 0 ? n - 1 : i - 1;
-        const int ip2 = ip + 1 == n ? 0 : ip + 1;
-        const int k = i + n * j;
-        const double ih2 = inv_h2_[k];
-        const double right_flux = face_along(im, i, ip, ip2);
-        const double out = flux_up[i] - flux_down[i] + right_flux - left_flux;
-        left_flux = right_flux;
-        const double d2_eta = (w[ip] - 2.0 * w[i] + w[im]) * ide2;
-        r[k] = -out * ih2 * inv_vol + nu * ih2 * d2_eta;
-        // index speeds at the node, from the mean volume fluxes through opposite faces
-        const double Uz = 0.5 * ((up[i] - up[im]) + (down[i] - down[im])) * ih2 * inv_vol;
-        const double Ue = -0.5 * ((up[i] - down[i]) + (up[im] - down[im])) * ih2 * inv_vol * de;
-        cfl = std::max(cfl, std::abs(Uz) + std::abs(Ue) / de);
-      }
+  for (int j = 1; j < m; ++j) {
+    const double inv_vol = 1.0 / (grid_.dxi_dj(j) * de);
+    const double* w = omega_.data() + static_cast<std::size_t>(n) * j;
+    const double* up = corner_.data() + static_cast<std::size_t>(n) * j;
+    const double* down = up - n;
+    const double* flux_up = face_flux_.data() + static_cast<std::size_t>(n) * j;
+    const double* flux_down = flux_up - n;
+    // face i + 1/2: the flux towards +eta times the upwinded value
+    auto face_along = [&](int im, int i, int ip, int ip2) {
+      const double g = -(up[i] - down[i]);
+      return g * along(g, w[im], w[i], w[ip], w[ip2]);
+    };
+    double left_flux = face_along(n - 2, n - 1, 0, 1);
+    for (int i = 0; i < n; ++i) {
+      const int ip = i + 1 == n ? 0 : i + 1, im = i == 0 ? n - 1 : i - 1;
+      const int ip2 = ip + 1 == n ? 0 : ip + 1;
+      const int k = i + n * j;
+      const double ih2 = inv_h2_[k];
+      const double right_flux = face_along(im, i, ip, ip2);
+      const double out = flux_up[i] - flux_down[i] + right_flux - left_flux;
+      left_flux = right_flux;
+      const double d2_eta = (w[ip] - 2.0 * w[i] + w[im]) * ide2;
+      r[k] = -out * ih2 * inv_vol + nu * ih2 * d2_eta;
+      // index speeds at the node, from the mean volume fluxes through opposite faces
+      const double Uz = 0.5 * ((up[i] - up[im]) + (down[i] - down[im])) * ih2 * inv_vol;
+      const double Ue = -0.5 * ((up[i] - down[i]) + (up[im] - down[im])) * ih2 * inv_vol * de;
+      cfl = std::max(cfl, std::abs(Uz) + std::abs(Ue) / de);
     }
-    return cfl;
-  };
+  }
+  return cfl;
+}
+
+double OGridFlow::rhs(std::vector<double>& r) const {
+  // One loop per pair of schemes (a functor type each, so the stencils are inlined).
   const bool across2 = params_.advection_across == 2, along2 = params_.advection_along == 2;
   if (params_.advection_form == OGridAdvectionForm::flux) {
     if (across2)
-      return along2 ? flux_sweep(Face2{}, Face2{}) : flux_sweep(Face2{}, Face3{});
-    return along2 ? flux_sweep(Face3{}, Face2{}) : flux_sweep(Face3{}, Face3{});
+      return along2 ? flux_rhs<Face2, Face2>(r) : flux_rhs<Face2, Face3>(r);
+    return along2 ? flux_rhs<Face3, Face2>(r) : flux_rhs<Face3, Face3>(r);
   }
   if (across2)
-    return along2 ? sweep(Upwind2{}, Upwind2{}) : sweep(Upwind2{}, Upwind3{});
-  return along2 ? sweep(Upwind3{}, Upwind2{}) : sweep(Upwind3{}, Upwind3{});
+    return along2 ? advective_rhs<Upwind2, Upwind2>(r) : advective_rhs<Upwind2, Upwind3>(r);
+  return along2 ? advective_rhs<Upwind3, Upwind2>(r) : advective_rhs<Upwind3, Upwind3>(r);
 }
 
 StepStats OGridFlow::step(const Pose& pose) {

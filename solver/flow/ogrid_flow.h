@@ -150,6 +150,11 @@ private:
   void solve_wall(const Implicit& op, const Pose& pose);
   // The explicit terms into r; returns the advective CFL rate (CFL number per unit time).
   double rhs(std::vector<double>& r) const;
+  // rhs() in each form, for a pair of stencil functors (the upwinding across and along).
+  template <class Across, class Along>
+  double advective_rhs(std::vector<double>& r) const;
+  template <class Across, class Along>
+  double flux_rhs(std::vector<double>& r) const;
   void start_impulsively(const Pose& pose);
   void far_field_streamfunction(const Pose& pose, double t, std::vector<double>& psi) const;
   double wall_circulation_target(const Pose& pose) const;
