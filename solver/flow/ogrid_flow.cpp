@@ -199,6 +199,7 @@ const OGridFlow::Implicit& OGridFlow::implicit(int level) {
   for (int j = op.support + 1; j < m; ++j)
     for (int i = 0; i < n; ++i)
       op.green[i + n * j] = 0.0;
+  op.tail = poisson_.local_tail(op.support + 1);
   // The wall system: unknowns the wall vorticities and psi_b. Row i (divided by c1) is the
   // no-slip wall vorticity above,
   //   w0_i h_i^2 / c1 + (psi_1 - psi_b) - c2/c1 (psi_2 - psi_b) = 2 Omega h_i^2 / c1,
@@ -560,9 +561,7 @@ void OGridFlow::solve_wall(const Implicit& op, const Pose& pose) {
       psi_[k] = -grid_.h2(static_cast<int>(k)) * w;
     }
   }
-  poisson_.solve_spectrum(psi_.data(), L + 1, correction_);
-  for (std::size_t q = 0; q < spectrum_.size(); ++q)
-    spectrum_[q] += correction_[q];
+  poisson_.add_local_solution(psi_.data(), op.tail, spectrum_);
   poisson_.field_rows(spectrum_, 0, m + 1, psi_.data());
 }
 

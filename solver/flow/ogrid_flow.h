@@ -141,7 +141,8 @@ private:
   // wall-vorticity influence functions G and the LU of the wall system. Built on first use.
   struct Implicit {
     std::vector<double> tri_c, tri_inv, green;
-    int support = 1; // the last line where G is not negligible
+    int support = 1;              // the last line where G is not negligible
+    OGridPoisson::LocalTail tail; // the streamfunction of lines 0 .. support, beyond them
     Eigen::PartialPivLU<Eigen::MatrixXd> wall_lu;
   };
   static constexpr int kLevels = 6;
@@ -151,10 +152,8 @@ private:
   // The explicit terms into r; returns the advective CFL rate (CFL number per unit time).
   double rhs(std::vector<double>& r) const;
   // rhs() in each form, for a pair of stencil functors (the upwinding across and along).
-  template <class Across, class Along>
-  double advective_rhs(std::vector<double>& r) const;
-  template <class Across, class Along>
-  double flux_rhs(std::vector<double>& r) const;
+  template <class Across, class Along> double advective_rhs(std::vector<double>& r) const;
+  template <class Across, class Along> double flux_rhs(std::vector<double>& r) const;
   void start_impulsively(const Pose& pose);
   void far_field_streamfunction(const Pose& pose, double t, std::vector<double>& psi) const;
   double wall_circulation_target(const Pose& pose) const;
@@ -173,7 +172,7 @@ private:
   std::vector<WallNode> wall_;
   std::array<std::unique_ptr<Implicit>, kLevels> implicit_;
   Eigen::VectorXd wall_rhs_, wall_z_;
-  OGridPoisson::Spectrum spectrum_, correction_;
+  OGridPoisson::Spectrum spectrum_;
   std::vector<double> near_wall_; // lines 1 and 2 of the particular streamfunction
   // The flux form's scratch, per face line j + 1/2: psi at the corners, the vorticity fluxes
   // across (rhs() fills them first; mutable, as they carry nothing between calls).

@@ -119,6 +119,72 @@ void OGridPoisson::field_rows(const Spectrum& spectrum, int row0, int count, dou
     out[q] = real_[q] * scale;
 }
 
+OGridPoisson::LocalTail OGridPoisson::local_tail(int rows) const {
+  // With a zero right-hand side beyond row R-1 the forward sweep gives d_j = d_{R-1} P_j,
+  // P_j = P_{j-1} (-a_j / denom_j), and the back substitution x_j = d_{R-1} Q_j with
+  // Q_{M-1} = P_{M-1}, Q_j = P_j - c'_j Q_{j+1} (the far-field row is zero).
+  LocalTail t;
+  t.rows = std::clamp(rows, 2, m_);
+  t.profile.assign(static_cast<std::size_t>(nk_) * (m_ + 1), 0.0);
+  const int r1 = t.rows - 1;
+  for (int k = 0; k < nk_; ++k) {
+    double P = 1.0;
+    t.profile[k + static_cast<std::size_t>(nk_) * r1] = P;
+    for (int j = r1 + 1; j < m_; ++j) {
+      P *= -g_.lower(j) * inv_denom_[k + static_cast<std::size_t>(nk_) * j];
+      t.profile[k + static_cast<std::size_t>(nk_) * j] = P;
+    }
+    for (int j = m_ - 2; j >= r1; --j) {
+      const std::size_t q = k + static_cast<std::size_t>(nk_) * j;
+      t.profile[q] -= cprime_[q] * t.profile[q + nk_];
+    }
+  }
+  return t;
+}
+
+void OGridPoisson::add_local_solution(const double* in, const LocalTail& tail, Spectrum& total) {
+  const int rows = tail.rows, r1 = rows - 1;
+  std::memcpy(real_, in, static_cast<std::size_t>(n_) * rows * sizeof(double));
+  fftw_execute(static_cast<fftw_plan>(plan(true, rows)));
+  std::complex<double>* s = spec_;
+  // forward sweep on rows 1 .. R-1 (the far field's term is zero)
+  for (int j = 1; j <= r1; ++j) {
+    const double a = g_.lower(j);
+    std::complex<double>* row = s + static_cast<std::size_t>(nk_) * j;
+    const std::complex<double>* prev = row - nk_;
+    const double* inv = inv_denom_.data() + static_cast<std::size_t>(nk_) * j;
+    for (int k = 0; k < nk_; ++k)
+      row[k] = (row[k] - a * prev[k]) * inv[k];
+  }
+  // rows R-1 .. M-1: d_{R-1} times the tail; then back substitution on rows R-2 .. 1
+  const std::complex<double>* d = s + static_cast<std::size_t>(nk_) * r1;
+  for (int j = m_ - 1; j >= r1; --j) {
+    std::complex<double>* out = total.data() + static_cast<std::size_t>(nk_) * j;
+    const double* q = tail.profile.data() + static_cast<std::size_t>(nk_) * j;
+    for (int k = 0; k < nk_; ++k)
+      out[k] += d[k] * q[k];
+  }
+  {
+    std::complex<double>* row = s + static_cast<std::size_t>(nk_) * r1;
+    const double* q = tail.profile.data() + static_cast<std::size_t>(nk_) * r1;
+    for (int k = 0; k < nk_; ++k)
+      row[k] *= q[k];
+  }
+  for (int j = r1 - 1; j >= 1; --j) {
+    std::complex<double>* row = s + static_cast<std::size_t>(nk_) * j;
+    const std::complex<double>* next = row + nk_;
+    const double* cp = cprime_.data() + static_cast<std::size_t>(nk_) * j;
+    for (int k = 0; k < nk_; ++k)
+      row[k] -= cp[k] * next[k];
+  }
+  for (int j = 0; j < r1; ++j) {
+    std::complex<double>* out = total.data() + static_cast<std::size_t>(nk_) * j;
+    const std::complex<double>* row = s + static_cast<std::size_t>(nk_) * j;
+    for (int k = 0; k < nk_; ++k)
+      out[k] += row[k];
+  }
+}
+
 void OGridPoisson::sweep() {
   // Forward sweep: d_j = (r_j - a_j d_{j-1}) / denom_j with d_0 = psi_0 (the wall's value
   // moves to the right-hand side of line 1, the far field's to that of line M-1).

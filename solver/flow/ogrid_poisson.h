@@ -32,6 +32,20 @@ public:
   void solve_spectrum(const double* in, int rows, Spectrum& out);
   void field_rows(const Spectrum& spectrum, int row0, int count, double* out);
 
+  // A right-hand side that lives near the wall only (rows 0 .. rows-1; zero beyond and on the
+  // far field): per Fourier mode its solution on rows >= rows-1 is the value there times a
+  // fixed profile (the tridiagonal solve's homogeneous tail), made once per `rows`. Then
+  // add_local_solution costs O(rows) per mode plus the addition, not a sweep across.
+  struct LocalTail {
+    int rows = 0;
+    std::vector<double> profile; // (M + 1) x (N/2 + 1): rows rows-1 .. M-1 used
+  };
+  LocalTail local_tail(int rows) const;
+  // total += the spectrum of the solution whose boundary values and right-hand side are rows
+  // 0 .. tail.rows-1 of `in`: the same as solve_spectrum(in, tail.rows, s); total += s, to
+  // round-off.
+  void add_local_solution(const double* in, const LocalTail& tail, Spectrum& total);
+
 private:
   void sweep();                       // the tridiagonal solves across, on spec_
   void* plan(bool forward, int rows); // FFTW plan over the first `rows` rows, made once

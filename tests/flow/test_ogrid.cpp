@@ -119,6 +119,30 @@ TEST(OGrid, StreamfunctionSolveInvertsItsOperator) {
   EXPECT_LT(err, 1e-9);
 }
 
+// A right-hand side near the wall only: the tail profile gives the full solve's spectrum.
+TEST(OGrid, LocalSolutionMatchesTheFullSolve) {
+  const OGrid g(coarse_spec());
+  OGridPoisson poisson(g);
+  const int n = g.n(), m = g.m();
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> u(-1, 1);
+  for (int rows : {2, 5, m}) {
+    std::vector<double> in(g.nodes(), 0.0);
+    for (int k = 0; k < n * rows; ++k)
+      in[k] = u(rng);
+    OGridPoisson::Spectrum full, total;
+    poisson.solve_spectrum(in.data(), rows, full);
+    total.assign(full.size(), std::complex<double>(0.5, -0.25)); // added to, not overwritten
+    poisson.add_local_solution(in.data(), poisson.local_tail(rows), total);
+    double err = 0, scale = 0;
+    for (std::size_t q = 0; q < full.size(); ++q) {
+      err = std::max(err, std::abs(total[q] - std::complex<double>(0.5, -0.25) - full[q]));
+      scale = std::max(scale, std::abs(full[q]));
+    }
+    EXPECT_LT(err, 1e-12 * scale) << rows << " rows";
+  }
+}
+
 // An ellipse accelerated from rest across its chord feels -m_a a with m_a = pi a^2 (potential
 // flow) once the wall's vortex sheet has formed; rotated about the pivot, the moment is
 // -(pi/8 (a^2 - b^2)^2 + pi a^2 d^2) alpha and the force -pi a^2 d alpha.
