@@ -1,8 +1,12 @@
 #include "error.h"
 #include "metrics.h"
+#include "study.h"
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <gtest/gtest.h>
+#include <string>
 #include <vector>
 
 using namespace wap;
@@ -74,4 +78,30 @@ TEST(Metrics, RejectsBadSeries) {
   EXPECT_THROW(cycle_metrics(t, y, y, 0, 1), InputError);
   const std::vector<double> t2{0, 1, 2};
   EXPECT_THROW(cycle_metrics(t2, y, y, 0, 0), InputError);
+}
+
+// Every study file shipped expands into cases; the O-grid optima study is what its comment
+// says: SS1a, SS2, SS3 x f 5, 6 x R1-R3 on the O-grid at 256 round.
+TEST(ShippedStudies, ExpandIntoTheirCases) {
+  const std::filesystem::path root = std::filesystem::path(WAP_SOURCE_DIR) / "cases";
+  int studies = 0;
+  for (const auto& e : std::filesystem::directory_iterator(root)) {
+    if (e.path().extension() != ".toml")
+      continue;
+    std::ifstream in(e.path());
+    const std::string text((std::istreambuf_iterator<char>(in)), {});
+    if (text.find("[study]") == std::string::npos)
+      continue;
+    ++studies;
+    EXPECT_FALSE(expand(load_study(e.path())).empty()) << e.path();
+  }
+  EXPECT_GE(studies, 3);
+  const std::vector<StudyCase> optima = expand(load_study(root / "optima_ogrid.toml"));
+  ASSERT_EQ(optima.size(), 18u);
+  for (const StudyCase& c : optima) {
+    ASSERT_TRUE(c.config.wap.has_value()) << c.id;
+    EXPECT_EQ(c.config.wap->solver, "ogrid") << c.id;
+    EXPECT_EQ(c.config.wap->around, 256) << c.id;
+    EXPECT_TRUE(c.f_ratio == 5.0 || c.f_ratio == 6.0) << c.id;
+  }
 }
