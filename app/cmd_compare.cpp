@@ -44,7 +44,11 @@ PitchCoefficients run_pitch_coefficients(const std::filesystem::path& dir) {
     }
     return m[key].get<double>();
   };
-  return {number("I", true), number("damping", false), number("K", true)};
+  PitchCoefficients p{number("I", true), number("damping", false), number("K", true)};
+  if (m.contains("moment_scale"))
+    p.moment_scale = number("moment_scale", true);
+  p.static_moment = number("static_moment", false);
+  return p;
 }
 
 void write_pitch_figure(const History& run, const History& ref, const PitchCoefficients& p,
@@ -177,6 +181,8 @@ Action add_compare(CLI::App& app) {
       j["pitch"] = {{"I", pc.I},
                     {"damping", pc.c},
                     {"K", pc.K},
+                    {"moment_scale", pc.moment_scale},
+                    {"static_moment", pc.static_moment},
                     {"rms_needed", with_ref.rms_needed},
                     {"with_run_moment", entry(self)},
                     {"with_reference_moment", entry(with_ref)}};
@@ -207,6 +213,10 @@ Action add_compare(CLI::App& app) {
                   "(I %.4g, c %.4g, K %.4g):\n"
                   "    rms of I theta'' + c theta' + K theta   %8.4f\n",
                   pc.I, pc.c, pc.K, with_ref.rms_needed);
+      if (pc.moment_scale != 1.0 || pc.static_moment != 0.0)
+        std::printf("    (the run's readings: moment_scale %.4g, static_moment %.4g; the moment "
+                    "needed is (I theta'' + c theta' + K theta + S h'' cos theta) / scale)\n",
+                    pc.moment_scale, pc.static_moment);
       std::printf("    residual with the run's C_M        %8.4f (%5.1f %% of its rms %.4f)\n",
                   self.rms_residual, 100 * self.relative(), self.rms_moment);
       std::printf("    residual with the reference's C_M  %8.4f (%5.1f %% of its rms %.4f)\n",

@@ -4,6 +4,14 @@
 
 namespace wap {
 
+double driving_moment(const PitchParams& p, double C_M, double hddot, double theta) {
+  return p.moment_scale * C_M - p.static_moment * hddot * std::cos(theta);
+}
+
+double predicted_angle(const PitchState& s, double dt) {
+  return s.theta + dt * s.omega + 0.25 * dt * dt * s.alpha;
+}
+
 PitchState pitch_step(const PitchParams& p, const PitchState& s, double dt, double C_M1) {
   // Substituting theta1 and omega1 into I alpha1 + c omega1 + K theta1 = C_M1:
   const double theta_pred = s.theta + dt * s.omega + 0.25 * dt * dt * s.alpha;

@@ -19,6 +19,8 @@ WapConfig read_wap_config(TableReader& root) {
     c.damping = p.number("damping", c.damping, {0.0, 1e6});
     c.theta_max = p.number("theta_max", c.theta_max, {0.0, 1.5});
     c.initial_angle = p.number("initial_angle", c.initial_angle, {-1.5, 1.5});
+    c.moment_scale = p.number("moment_scale", c.moment_scale, {0.01, 100.0});
+    c.static_moment = p.number("static_moment", c.static_moment, {-100.0, 100.0});
     p.finish();
   }
   {
@@ -75,7 +77,9 @@ void write_wap_config(const WapConfig& c, toml::table& root) {
                                              {"thickness", c.thickness},
                                              {"damping", c.damping},
                                              {"theta_max", c.theta_max},
-                                             {"initial_angle", c.initial_angle}});
+                                             {"initial_angle", c.initial_angle},
+                                             {"moment_scale", c.moment_scale},
+                                             {"static_moment", c.static_moment}});
   root.insert_or_assign("coupling", toml::table{{"scheme", c.scheme},
                                                 {"tolerance", c.tolerance},
                                                 {"max_iterations", c.max_iterations}});

@@ -21,6 +21,8 @@ struct WapConfig {
   double damping = 0.0;
   double theta_max = 0.0;     // rad; 0 = no limiter
   double initial_angle = 0.0; // rad at t = 0 (the paper starts from 0)
+  double moment_scale = 1.0;  // readings of the model (pitch.h): 1 and 0 are the paper's
+  double static_moment = 0.0;
   // [coupling]
   std::string scheme = "iterative"; // explicit | iterative
   double tolerance = 1e-3;          // on C_M, relative to 1 + |C_M|

@@ -59,7 +59,7 @@ History read_history(const std::string& path) {
       use[k] = {"CT", -1.0};
     else if (h == "CM_pivot" || h == "Cm_pivot")
       use[k] = {"CM", 1.0};
-    else if (h == "theta" || h == "thetadot")
+    else if (h == "theta" || h == "thetadot" || h == "hddot")
       use[k] = {h, 1.0};
   }
   History hist;
@@ -74,9 +74,8 @@ History read_history(const std::string& path) {
       continue;
     const std::vector<std::string> cells = split(line);
     if (cells.size() != header.size())
-      throw InputError(path + ":" + std::to_string(lineno) + ": " +
-                       std::to_string(cells.size()) + " columns, the header has " +
-                       std::to_string(header.size()));
+      throw InputError(path + ":" + std::to_string(lineno) + ": " + std::to_string(cells.size()) +
+                       " columns, the header has " + std::to_string(header.size()));
     std::vector<double> v(cells.size());
     for (std::size_t k = 0; k < cells.size(); ++k) {
       char* end = nullptr;
@@ -97,8 +96,7 @@ History read_history(const std::string& path) {
   return hist;
 }
 
-HistoryComparison compare_histories(const History& run, const History& ref, double t0,
-                                    double t1) {
+HistoryComparison compare_histories(const History& run, const History& ref, double t0, double t1) {
   HistoryComparison out;
   out.t0 = std::max({t0, run.t.front(), ref.t.front()});
   out.t1 = std::min({t1, run.t.back(), ref.t.back()});
@@ -160,6 +158,9 @@ std::vector<double> pitch_moment_needed(const History& run, const PitchCoefficie
     throw InputError("the run's history has no theta and thetadot columns (a WAP run's "
                      "timeseries.csv has them)");
   const std::vector<double>&t = run.t, &theta = th->second, &rate = om->second;
+  const auto hd = run.columns.find("hddot");
+  if (p.static_moment != 0.0 && hd == run.columns.end())
+    throw InputError("a static moment needs the run's hddot column");
   std::vector<double> need(t.size(), 0.0);
   for (std::size_t k = 1; k + 1 < t.size(); ++k) {
     // theta'' at t_k from thetadot by the three-point derivative on uneven spacing
@@ -167,12 +168,15 @@ std::vector<double> pitch_moment_needed(const History& run, const PitchCoefficie
     const double acc = (-b / (a * (a + b))) * rate[k - 1] + ((b - a) / (a * b)) * rate[k] +
                        (a / (b * (a + b))) * rate[k + 1];
     need[k] = p.I * acc + p.c * rate[k] + p.K * theta[k];
+    if (p.static_moment != 0.0)
+      need[k] += p.static_moment * hd->second[k] * std::cos(theta[k]);
+    need[k] /= p.moment_scale;
   }
   return need;
 }
 
-PitchResidual pitch_residual(const History& run, const History& moment,
-                             const PitchCoefficients& p, double t0, double t1) {
+PitchResidual pitch_residual(const History& run, const History& moment, const PitchCoefficients& p,
+                             double t0, double t1) {
   const auto cm = moment.columns.find("CM");
   if (cm == moment.columns.end())
     throw InputError("the moment's history has no CM column");

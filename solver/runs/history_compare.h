@@ -10,11 +10,13 @@
 namespace wap {
 
 // A CSV with a header row (lines starting '#' skipped): t and any of CT (or CD, taken as
-// -CT), CL, CM (or CM_pivot, Cm_pivot), and a WAP run's theta and thetadot when it has them.
+// -CT), CL, CM (or CM_pivot, Cm_pivot), and a WAP run's theta, thetadot and hddot when it has
+// them.
 // Throws InputError naming the file and line.
 struct History {
   std::vector<double> t;
-  std::map<std::string, std::vector<double>> columns; // "CT", "CL", "CM", "theta", "thetadot"
+  std::map<std::string, std::vector<double>>
+      columns; // "CT", "CL", "CM", "theta", "thetadot", "hddot"
 };
 History read_history(const std::string& path);
 
@@ -47,6 +49,9 @@ HistoryComparison compare_histories(const History& run, const History& ref, doub
 // linearly onto the run's times, as in compare_histories.
 struct PitchCoefficients {
   double I = 0, c = 0, K = 0;
+  // a run made with pitch.moment_scale or pitch.static_moment (fsi/pitch.h): the hydrodynamic
+  // moment its theta(t) needs is (I theta'' + c theta' + K theta + S h'' cos(theta)) / scale
+  double moment_scale = 1.0, static_moment = 0.0;
 };
 struct PitchResidual {
   double t0 = 0, t1 = 0;
@@ -58,9 +63,11 @@ struct PitchResidual {
 };
 // Over [t0, t1] clipped to what both cover; throws InputError when the run has no theta or
 // thetadot, `moment` no CM, or fewer than 3 samples fall in the window.
-PitchResidual pitch_residual(const History& run, const History& moment,
-                             const PitchCoefficients& p, double t0, double t1);
-// I theta'' + c theta' + K theta at the run's times (zero at the first and last sample).
+PitchResidual pitch_residual(const History& run, const History& moment, const PitchCoefficients& p,
+                             double t0, double t1);
+// The hydrodynamic moment the run's theta(t) needs, (I theta'' + c theta' + K theta +
+// S h'' cos(theta)) / scale, at the run's times (zero at the first and last sample); the
+// run's hddot column is needed when S is not zero.
 std::vector<double> pitch_moment_needed(const History& run, const PitchCoefficients& p);
 
 } // namespace wap

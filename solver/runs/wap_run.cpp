@@ -232,7 +232,11 @@ int run_wap(const CaseConfig& c, const fs::path& out, const RunControl& control)
       << " thread(s)\n";
   std::ofstream ts(ts_path, std::ios::app);
   ts.precision(12);
-  const PitchParams pp{w.inertia, s.K, w.damping, w.theta_max};
+  const PitchParams pp{w.inertia, s.K, w.damping, w.theta_max, w.moment_scale, w.static_moment};
+  // The moment that drives the pitch over the step to t + dt, for a hydrodynamic C_M.
+  auto driving = [&](const PitchState& from, double cm, double hddot) {
+    return driving_moment(pp, cm, hddot, predicted_angle(from, dt));
+  };
   // Field outputs at constant simulated-time spacing (smooth movies), from t = 0.
   const bool write_fields = w.fields_every > 0;
   const double field_interval =
@@ -295,7 +299,7 @@ int run_wap(const CaseConfig& c, const fs::path& out, const RunControl& control)
         p.alpha = q.alpha;
         return p;
       };
-      PitchState next = pitch_step(pp, r.pitch, dt, r.CM);
+      PitchState next = pitch_step(pp, r.pitch, dt, driving(r.pitch, r.CM, h.hddot));
       Pose pose = pose_for(next);
       StepStats st;
       Forces f;
@@ -309,7 +313,7 @@ int run_wap(const CaseConfig& c, const fs::path& out, const RunControl& control)
         bool converged = false;
         for (iters = 1; iters <= w.max_iterations; ++iters) {
           if (iters > 1) {
-            next = pitch_step(pp, r.pitch, dt, cm_guess);
+            next = pitch_step(pp, r.pitch, dt, driving(r.pitch, cm_guess, h.hddot));
             pose = pose_for(next);
             flow.redo(pose);
           } else {
@@ -401,6 +405,8 @@ int run_wap(const CaseConfig& c, const fs::path& out, const RunControl& control)
   m["K"] = s.K;
   m["I"] = w.inertia;
   m["damping"] = w.damping;
+  m["moment_scale"] = w.moment_scale;
+  m["static_moment"] = w.static_moment;
   m["period"] = s.period;
   m["transient"] = w.transient_periods * s.period;
   m["ramp_time"] = w.ramp_time;

@@ -242,3 +242,20 @@ TEST(ConfigReader, OGridSchemeNamesMapOneToOne) {
   EXPECT_THROW(ogrid_upwind_name(4), std::invalid_argument);
   EXPECT_THROW(ogrid_advection_form("conservative"), std::invalid_argument);
 }
+
+// The readings of the paper's model (issue 14) are pitch keys with the paper's values by
+// default; the resolved case keeps them.
+TEST(ConfigReader, PitchReadingsRoundTrip) {
+  const CaseConfig d = parse_case("[pitch]\nf_ratio = 5\n", "x.toml");
+  ASSERT_TRUE(d.wap.has_value());
+  EXPECT_EQ(d.wap->moment_scale, 1.0);
+  EXPECT_EQ(d.wap->static_moment, 0.0);
+  const CaseConfig c = parse_case("[pitch]\nmoment_scale = 0.5\nstatic_moment = -0.02\n", "x.toml");
+  std::ostringstream resolved;
+  resolved << to_toml(c);
+  const CaseConfig again = parse_case(resolved.str(), "resolved.toml");
+  EXPECT_EQ(again.wap->moment_scale, 0.5);
+  EXPECT_EQ(again.wap->static_moment, -0.02);
+  const std::string e = error_of("[pitch]\nmoment_scale = 0\n");
+  EXPECT_NE(e.find("pitch.moment_scale"), std::string::npos) << e;
+}

@@ -64,3 +64,14 @@ TEST(Pitch, LimiterHoldsTheAngle) {
   }
   EXPECT_DOUBLE_EQ(s.theta, 0.2);
 }
+
+// The readings of the model (issue 14): a scaled moment and a static imbalance's heave term.
+TEST(Pitch, DrivingMomentReadings) {
+  PitchParams p;
+  EXPECT_DOUBLE_EQ(driving_moment(p, 0.4, 2.0, 0.3), 0.4); // the paper's model: C_M itself
+  p.moment_scale = 0.5;
+  p.static_moment = 0.1;
+  EXPECT_DOUBLE_EQ(driving_moment(p, 0.4, 2.0, 0.3), 0.2 - 0.2 * std::cos(0.3));
+  const PitchState s{0.1, 0.5, -2.0};
+  EXPECT_DOUBLE_EQ(predicted_angle(s, 0.1), 0.1 + 0.05 - 0.005);
+}

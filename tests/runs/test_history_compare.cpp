@@ -80,3 +80,27 @@ TEST(ReadHistory, KeepsThetaColumnsOfAWapTimeseries) {
   EXPECT_EQ(h.columns.count("h"), 0u);
   std::filesystem::remove(path);
 }
+
+// A run made with a scaled moment and a static moment: its theta(t) needs the hydrodynamic
+// moment (I theta'' + K theta + S h'' cos theta) / scale, and only that leaves no residual.
+TEST(PitchResidual, ReadingsOfTheModelAreUndone) {
+  const PitchCoefficients p{0.28, 0.0, 3.0, 0.5, 0.2};
+  const double A = 0.25, w = 2 * std::numbers::pi * 0.3, wh = 2 * std::numbers::pi * 0.1;
+  History run;
+  for (double t = 0.0; t < 20.0; t += 1e-3) {
+    const double th = A * std::sin(w * t), hdd = -0.8 * wh * wh * std::sin(wh * t);
+    run.t.push_back(t);
+    run.columns["theta"].push_back(th);
+    run.columns["thetadot"].push_back(A * w * std::cos(w * t));
+    run.columns["hddot"].push_back(hdd);
+    // I theta'' + K theta = scale C_M - S h'' cos(theta)
+    run.columns["CM"].push_back(((p.K - p.I * w * w) * th + p.static_moment * hdd * std::cos(th)) /
+                                p.moment_scale);
+  }
+  EXPECT_LT(pitch_residual(run, run, p, 1.0, 19.0).relative(), 1e-4);
+  const PitchCoefficients plain{0.28, 0.0, 3.0};
+  EXPECT_GT(pitch_residual(run, run, plain, 1.0, 19.0).relative(), 0.3);
+  History no_hddot = run;
+  no_hddot.columns.erase("hddot");
+  EXPECT_THROW(pitch_moment_needed(no_hddot, p), InputError);
+}
