@@ -116,15 +116,6 @@ public:
   std::map<std::string, fs::path> rasters;
 };
 
-std::string fmt(double x, int prec = 3) {
-  if (!std::isfinite(x))
-    return "–";
-  std::ostringstream s;
-  s.precision(prec);
-  s << x;
-  return s.str();
-}
-
 } // namespace
 
 // The report's content, into `sink`; returns the page's path.

@@ -48,4 +48,14 @@ inline double num(const std::map<std::string, std::string>& r, const std::string
   }
 }
 
+// A number for a table or caption at `prec` significant digits; "–" for NaN.
+inline std::string fmt(double x, int prec = 3) {
+  if (!std::isfinite(x))
+    return "–";
+  std::ostringstream s;
+  s.precision(prec);
+  s << x;
+  return s.str();
+}
+
 } // namespace wap::report

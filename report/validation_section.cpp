@@ -16,14 +16,6 @@ namespace wap::report {
 namespace fs = std::filesystem;
 
 namespace {
-std::string fmt(double x, int prec = 3) {
-  if (!std::isfinite(x))
-    return "–";
-  std::ostringstream s;
-  s.precision(prec);
-  s << x;
-  return s.str();
-}
 std::string percent(double x) {
   if (!std::isfinite(x))
     return "–";
