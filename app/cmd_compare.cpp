@@ -211,7 +211,7 @@ Action add_compare(CLI::App& app) {
     if (o->pitch) {
       std::printf("  pitch equation I theta'' + c theta' + K theta = C_M on the run's theta(t) "
                   "(I %.4g, c %.4g, K %.4g):\n"
-                  "    rms of I theta'' + c theta' + K theta   %8.4f\n",
+                  "    rms of the moment theta(t) needs       %8.4f\n",
                   pc.I, pc.c, pc.K, with_ref.rms_needed);
       if (pc.moment_scale != 1.0 || pc.static_moment != 0.0)
         std::printf("    (the run's readings: moment_scale %.4g, static_moment %.4g; the moment "
