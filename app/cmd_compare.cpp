@@ -23,18 +23,27 @@ struct CompareOptions {
   bool json = false, pitch = false;
 };
 
-// I, c and K of a WAP run, from its metrics.json.
-PitchCoefficients run_pitch_coefficients(const std::filesystem::path& dir) {
+// A WAP run's metrics.json; empty when the file is missing. `required`: --pitch needs it.
+nlohmann::json read_run_metrics(const std::filesystem::path& dir, bool required) {
   const std::filesystem::path path = dir / "metrics.json";
   std::ifstream in(path);
-  if (!in)
-    throw InputError("--pitch needs a WAP run directory: " + path.string() + " is missing");
-  nlohmann::json m;
+  if (!in) {
+    if (required)
+      throw InputError("--pitch needs a WAP run directory: " + path.string() + " is missing");
+    return {};
+  }
   try {
-    m = nlohmann::json::parse(in);
+    return nlohmann::json::parse(in);
   } catch (const nlohmann::json::exception& e) {
+    if (!required)
+      return {};
     throw InputError(path.string() + ": not JSON (" + e.what() + ")");
   }
+}
+
+// I, c and K of a WAP run, from its metrics.json (`m`, read from `path`).
+PitchCoefficients run_pitch_coefficients(const nlohmann::json& m,
+                                         const std::filesystem::path& path) {
   auto number = [&](const char* key, bool required) {
     if (!m.contains(key) || !m[key].is_number()) {
       if (required)
@@ -143,14 +152,12 @@ Action add_compare(CLI::App& app) {
     const HistoryComparison c = compare_histories(a, b, o->from, o->to);
     nlohmann::json j;
     j["run"] = run.string();
-    if (is_dir) { // the run's solver and grid, for the report's validation section
-      std::ifstream in(std::filesystem::path(o->run) / "metrics.json");
-      if (in) {
-        const nlohmann::json m = nlohmann::json::parse(in, nullptr, false);
-        const std::string grid = report::grid_description(m);
-        if (!grid.empty())
-          j["run_grid"] = grid;
-      }
+    const nlohmann::json metrics =
+        is_dir ? read_run_metrics(o->run, o->pitch) : nlohmann::json::object();
+    if (metrics.is_object()) { // the run's solver and grid, for the report's validation section
+      const std::string grid = report::grid_description(metrics);
+      if (!grid.empty())
+        j["run_grid"] = grid;
     }
     j["reference"] = o->reference;
     j["window"] = {c.t0, c.t1};
@@ -169,7 +176,7 @@ Action add_compare(CLI::App& app) {
     PitchCoefficients pc;
     PitchResidual self, with_ref;
     if (o->pitch) {
-      pc = run_pitch_coefficients(o->run);
+      pc = run_pitch_coefficients(metrics, std::filesystem::path(o->run) / "metrics.json");
       self = pitch_residual(a, a, pc, c.t0, c.t1);
       with_ref = pitch_residual(a, b, pc, c.t0, c.t1);
       auto entry = [](const PitchResidual& r) {

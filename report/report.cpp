@@ -342,22 +342,11 @@ static fs::path build_report(const fs::path& dir, const ReportOptions& o, Report
         if (r.forcing == forcing && r.status == "finished" && std::isfinite(r.CT))
           m[r.ss][r.f_ratio].push_back(&r);
       for (const auto& [ss, per] : m) {
-        double best = -1e300, blo = 0, bhi = 0, bst = 0, bf = 0;
-        for (const auto& [fr, list] : per) {
-          double mean = 0, lo = 1e300, hi = -1e300;
-          for (const Row* r : list) {
-            mean += r->CT / list.size();
-            lo = std::min(lo, r->CT);
-            hi = std::max(hi, r->CT);
-          }
-          if (mean > best) {
-            best = mean;
-            blo = lo;
-            bhi = hi;
-            bst = list.front()->St_w;
-            bf = fr;
-          }
-        }
+        const auto [it, best] = best_tuning(per, [](const Row* r) { return r->CT; });
+        const auto& [bf, list] = *it;
+        const auto [lo_run, hi_run] = std::minmax_element(
+            list.begin(), list.end(), [](const Row* a, const Row* b) { return a->CT < b->CT; });
+        const double blo = (*lo_run)->CT, bhi = (*hi_run)->CT, bst = list.front()->St_w;
         s.x.push_back(bst);
         s.y.push_back(best);
         s.lo.push_back(blo);
@@ -482,20 +471,11 @@ static fs::path build_report(const fs::path& dir, const ReportOptions& o, Report
          "state</th><th>St_w</th>"
          "<th>f_theta/f_eff (opt)</th><th>peak mean C_T</th><th>K</th><th>K* (N m/rad)</th></tr>\n";
     for (const auto& ss : sea_states) {
-      double best = -1e300, bf = NAN, bk = NAN, st = NAN;
-      for (const auto& [fr, list] : by[ss]) {
-        double m = 0;
-        for (const Row* r : list)
-          m += r->CT / list.size();
-        if (m > best) {
-          best = m;
-          bf = fr;
-          bk = list.front()->K;
-          st = list.front()->St_w;
-        }
-      }
-      if (std::isnan(bf))
+      const auto& per = by[ss];
+      const auto [it, best] = best_tuning(per, [](const Row* r) { return r->CT; });
+      if (it == per.end())
         continue;
+      const double bf = it->first, bk = it->second.front()->K, st = it->second.front()->St_w;
       const double kstar =
           bk * d.density_kg_m3 * d.speed_m_s * d.speed_m_s * d.chord_m * d.chord_m * d.span_m / 2;
       t << "<tr><td>" << render::xml_escape(ss) << "</td><td>" << fmt(st) << "</td><td>" << fmt(bf)
@@ -579,7 +559,8 @@ const std::vector<FigureKind>& figure_kinds() {
        "runs with a complete averaging period (and unimodal ones for the comparison)"},
       {"stw_ct", "peak C_T against St_w with the LEV model and the paper's values",
        "lev_model.csv; runs with a complete averaging period"},
-      {"validation_stw_ct", "peak C_T against St_w: the study (and any --compare studies) against the paper, by grid",
+      {"validation_stw_ct",
+       "peak C_T against St_w: the study (and any --compare studies) against the paper, by grid",
        "runs with a complete averaging period"},
       {"stw_pitch_angle", "theta0 against St_w with the LEV model's theta0,opt",
        "lev_model.csv; runs with a complete averaging period"},

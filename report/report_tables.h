@@ -8,6 +8,7 @@
 #include <map>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace wap::report {
@@ -46,6 +47,29 @@ inline double num(const std::map<std::string, std::string>& r, const std::string
   } catch (...) {
     return NAN;
   }
+}
+
+// The tuning of highest ensemble-mean C_T: in `per` (f_theta/f_eff -> that tuning's runs), the
+// entry whose runs' mean of `ct(run)` is largest (the first of equals; non-finite means are
+// passed over), with that mean; end() when there is none. The report's figure of peaks, its design
+// table and its validation section all ask this one question, so they answer it here, the same way.
+template <class PerTuning, class CT>
+auto best_tuning(const PerTuning& per, CT ct)
+    -> std::pair<typename PerTuning::const_iterator, double> {
+  auto best = per.end();
+  double best_mean = NAN;
+  for (auto it = per.begin(); it != per.end(); ++it) {
+    double mean = 0;
+    for (const auto& run : it->second)
+      mean += ct(run) / static_cast<double>(it->second.size());
+    if (!std::isfinite(mean))
+      continue;
+    if (best == per.end() || mean > best_mean) {
+      best = it;
+      best_mean = mean;
+    }
+  }
+  return {best, best_mean};
 }
 
 // A number for a table or caption at `prec` significant digits; "–" for NaN.

@@ -110,14 +110,12 @@ StudyStanding read_study_standing(const fs::path& dir) {
   for (const auto& [ss, per] : by) {
     StudyPeak best;
     best.sea_state = ss;
-    for (const auto& [fr, list] : per) {
-      double ct = 0, th = 0;
-      for (const Run& r : list) {
-        ct += r.CT / list.size();
-        th += r.theta0 / list.size();
-      }
-      if (std::isfinite(best.CT) && ct <= best.CT)
-        continue;
+    const auto [it, ct] = best_tuning(per, [](const Run& r) { return r.CT; });
+    if (it != per.end()) {
+      const auto& [fr, list] = *it;
+      double th = 0;
+      for (const Run& r : list)
+        th += r.theta0 / static_cast<double>(list.size());
       best.f_ratio = fr;
       best.CT = ct;
       best.theta0 = th;

@@ -1,10 +1,13 @@
+#include "report_tables.h"
 #include "validation_section.h"
 
 #include <filesystem>
 #include <fstream>
 #include <gtest/gtest.h>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
+#include <vector>
 
 using namespace wap::report;
 namespace fs = std::filesystem;
@@ -107,4 +110,15 @@ TEST(ValidationSection, ReadsCompareResultsAndNotesTheRest) {
 TEST(ValidationSection, ANonStudyIsAnError) {
   EXPECT_THROW(read_study_standing(fs::temp_directory_path() / "wap_no_such_study"),
                std::runtime_error);
+}
+
+TEST(BestTuning, HighestEnsembleMeanFirstOfEqualsAndNoNaN) {
+  const std::map<double, std::vector<double>> per = {
+      {3, {0.20, 0.22}}, {4, {0.30, NAN}}, {5, {0.25, 0.27}}, {6, {0.27, 0.25}}, {7, {0.1}}};
+  const auto [it, mean] = best_tuning(per, [](double ct) { return ct; });
+  ASSERT_NE(it, per.end());
+  EXPECT_EQ(it->first, 5.0); // 5 and 6 both average 0.26; the NaN tuning 4 is passed over
+  EXPECT_NEAR(mean, 0.26, 1e-15);
+  const std::map<double, std::vector<double>> none = {{3, {NAN}}};
+  EXPECT_EQ(best_tuning(none, [](double ct) { return ct; }).first, none.end());
 }
