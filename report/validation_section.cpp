@@ -204,9 +204,22 @@ ValidationSection validation_section(const StudyStanding& study,
     h << "(their metrics name no solver)";
   for (std::size_t k = 0; k < study.grids.size(); ++k)
     h << (k ? "; " : "") << "<b>" << esc(study.grids[k]) << "</b>";
-  h << ". Only the body-fitted O-grid agrees with the body-fitted reference on the moving foil "
-       "(docs/validation.md); the Cartesian immersed boundary's thrust is low by 20-60 % at its "
-       "presets.</p>\n";
+  h << ".";
+  // What the project measured for each solver this study used (docs/validation.md): a
+  // pointer for the reader, not a number computed from this study.
+  auto used = [&](const char* solver) {
+    return std::any_of(study.grids.begin(), study.grids.end(),
+                       [&](const std::string& g) { return g.rfind(solver, 0) == 0; });
+  };
+  if (used("O-grid"))
+    h << " The body-fitted O-grid is the solver checked against the body-fitted reference on "
+         "the moving foil: on the same motions its mean thrust is within a few per cent of the "
+         "reference's, its moment history not yet within 15 % (docs/validation.md, issue 13).";
+  if (used("Cartesian"))
+    h << " The Cartesian immersed boundary's thrust was measured 20-60 % below the reference "
+         "on the same motions at its presets (docs/validation.md): read its numbers as a lower "
+         "bound.";
+  h << "</p>\n";
   // 2. against the paper
   auto rows = [&](const StudyStanding& s, std::ostringstream& t) {
     for (const StudyPeak& p : s.peaks) {

@@ -70,6 +70,9 @@ TEST(ValidationSection, PeaksPerSeaStateAgainstThePaper) {
   EXPECT_NE(v.html_before_figure.find("0.64"), std::string::npos) << "ratio 0.28 / 0.44";
   EXPECT_NE(v.html_before_figure.find("O-grid 192 round"), std::string::npos);
   EXPECT_NE(v.html_after_figure.find("--json-file"), std::string::npos) << "how to add one";
+  // the solver's standing is said for the solver this study used, and only for it
+  EXPECT_NE(v.html_before_figure.find("O-grid is the solver checked"), std::string::npos);
+  EXPECT_EQ(v.html_before_figure.find("Cartesian immersed boundary"), std::string::npos);
   ASSERT_EQ(v.figure.series.size(), 3u); // the paper, the compared study, this study
   EXPECT_EQ(v.figure.series.back().label, "O-grid 256 round x 253 across, upwind3 flux");
   EXPECT_NEAR(v.figure.series[1].y[0], 0.9 * 0.28, 1e-6);
