@@ -54,3 +54,6 @@ add_test(NAME interruptions COMMAND ${CMAKE_COMMAND} -E env WAP=$<TARGET_FILE:wa
 add_test(NAME paraview COMMAND ${CMAKE_COMMAND} -E env WAP=$<TARGET_FILE:wap> OMP_NUM_THREADS=1
   bash ${CMAKE_CURRENT_SOURCE_DIR}/paraview_test.sh ${PROJECT_SOURCE_DIR})
 set_tests_properties(paraview PROPERTIES SKIP_RETURN_CODE 77)
+
+# The validation scripts (scripts/*.py) on synthetic runs with known answers.
+add_test(NAME scripts COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts_test.sh ${PROJECT_SOURCE_DIR})

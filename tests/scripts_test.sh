@@ -1,0 +1,67 @@
+#!/usr/bin/env bash
+# The validation scripts on synthetic runs whose answers are known: the replay table keeps
+# every digit of irregular output times (the twelfth session's table rounded them to 1e-6,
+# and the reference felt that as an acceleration noise), and the pitch-amplitude readings
+# give the amplitude of a sinusoid by each definition.
+set -u
+src=$1
+fail=0
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+check() { if [ "$2" -eq 0 ]; then echo "ok   $1"; else echo "FAIL $1"; fail=1; fi; }
+
+# A run of 20 units at irregular steps (dt 1e-3 * (1 + 0.3 sin)), h = 0.5 sin(0.8 t),
+# theta = 0.3 sin(2 pi t / 2.5): 8 pitch oscillations in its averaging period [5, 25].
+python3 - "$tmp/run" <<'PY'
+import json, math, os, sys
+d = sys.argv[1]; os.makedirs(d)
+t, rows = 0.0, []
+while t < 25.0:
+    t += 1e-3 * (1 + 0.3 * math.sin(37.0 * t))
+    th = 0.3 * math.sin(2 * math.pi * t / 2.5)
+    rows.append((t, 0.5 * math.sin(0.8 * t), -0.32 * math.sin(0.8 * t), th,
+                 0.3 * 2 * math.pi / 2.5 * math.cos(2 * math.pi * t / 2.5)))
+with open(d + '/timeseries.csv', 'w') as f:
+    f.write('t,h,hdot,hddot,theta,thetadot,CT,CL,CM,cfl,iterations\n')
+    for t, h, hdd, th, thd in rows:
+        f.write('%.12g,%.12g,0,%.12g,%.12g,%.12g,0,0,0,0,1\n' % (t, h, hdd, th, thd))
+json.dump({'period': 20.0, 'transient': 5.0, 'n_cycles': 1, 'CT_mean': 0.1, 'theta0': 0.3,
+           'lev_theta0_opt': 0.31}, open(d + '/metrics.json', 'w'))
+PY
+
+python3 "$src/scripts/replay_kinematics.py" "$tmp/run" "$tmp/kin.csv" "$tmp/motion.txt" > "$tmp/k.log"
+check "replay_kinematics exit 0" $?
+python3 - "$tmp" <<'PY'
+import csv, sys
+d = sys.argv[1]
+run = [r for r in csv.DictReader(open(d + '/run/timeseries.csv'))]
+kin = [r for r in csv.DictReader(open(d + '/kin.csv'))]
+first = kin[0]
+ok = float(first['t']) == 0 and float(first['h']) == 0 and float(first['theta']) == 0
+times = {r['t']: r for r in run}
+# every other row is a row of the run, to all its digits, >= 0.002 apart (less than one
+# step more)
+ok = ok and all(r['t'] in times and r['h'] == times[r['t']]['h'] for r in kin[1:])
+gaps = [float(b['t']) - float(a['t']) for a, b in zip(kin[1:], kin[2:])]
+ok = ok and min(gaps) >= 0.002 - 1e-12 and max(gaps) < 0.002 + 1.3e-3 + 1e-9
+mot = [l.split() for l in open(d + '/motion.txt') if l[0].isdigit()]
+ok = ok and len(mot) > 2000 and all(len(m) == 4 and m[1] == '0' for m in mot)
+sys.exit(0 if ok else 1)
+PY
+check "replay table: the rest state, then the run's own rows to every digit, 0.002 apart" $?
+
+python3 "$src/scripts/pitch_amplitude_readings.py" "$tmp/run" > "$tmp/r.csv"
+check "pitch_amplitude_readings exit 0" $?
+python3 - "$tmp/r.csv" <<'PY'
+import csv, sys
+r = next(csv.DictReader(open(sys.argv[1])))
+near = lambda k, v, tol: abs(float(r[k]) - v) <= tol
+ok = near('theta0_paper', 0.3, 1e-4) and near('theta0_oscillation', 0.3, 1e-4) \
+    and near('theta0_rms', 0.3, 3e-3) and int(r["oscillations"]) in (6, 7, 8)
+sys.exit(0 if ok else (print(r) or 1))
+PY
+check "pitch amplitude of 0.3 sin: 0.3 by the paper's, the oscillations' and the rms reading" $?
+
+python3 "$src/scripts/pitch_amplitude_readings.py" "$tmp/nothing" > /dev/null 2>&1
+[ $? -ne 0 ]; check "pitch_amplitude_readings: a missing run is an error" $?
+exit $fail
