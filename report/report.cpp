@@ -343,6 +343,8 @@ static fs::path build_report(const fs::path& dir, const ReportOptions& o, Report
           m[r.ss][r.f_ratio].push_back(&r);
       for (const auto& [ss, per] : m) {
         const auto [it, best] = best_tuning(per, [](const Row* r) { return r->CT; });
+        if (it == per.end())
+          continue;
         const auto& [bf, list] = *it;
         const auto [lo_run, hi_run] = std::minmax_element(
             list.begin(), list.end(), [](const Row* a, const Row* b) { return a->CT < b->CT; });
