@@ -1,3 +1,4 @@
+#include "case_config.h"
 #include "error.h"
 #include "metrics.h"
 #include "study.h"
@@ -6,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <gtest/gtest.h>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -104,4 +106,28 @@ TEST(ShippedStudies, ExpandIntoTheirCases) {
     EXPECT_EQ(c.config.wap->around, 256) << c.id;
     EXPECT_TRUE(c.f_ratio == 5.0 || c.f_ratio == 6.0) << c.id;
   }
+}
+
+// The SS2 tuning curve shares its f5 points with the optima study: the same resolved cases, so
+// that a run of one can stand in the other (docs/validation.md, fourteenth session).
+TEST(ShippedStudies, TuningCurveSharesTheOptimaCases) {
+  const std::filesystem::path root = std::filesystem::path(WAP_SOURCE_DIR) / "cases";
+  const std::vector<StudyCase> curve = expand(load_study(root / "ss2_tuning_ogrid.toml"));
+  const std::vector<StudyCase> optima = expand(load_study(root / "optima_ogrid.toml"));
+  ASSERT_EQ(curve.size(), 18u);
+  int shared = 0;
+  for (const StudyCase& c : curve) {
+    EXPECT_GE(c.f_ratio, 3.0) << c.id;
+    EXPECT_LE(c.f_ratio, 8.0) << c.id;
+    for (const StudyCase& o : optima) {
+      if (o.id != c.id)
+        continue;
+      ++shared;
+      std::ostringstream a, b;
+      a << to_toml(c.config);
+      b << to_toml(o.config);
+      EXPECT_EQ(a.str(), b.str()) << c.id;
+    }
+  }
+  EXPECT_EQ(shared, 6); // f5 and f6, R1-R3
 }
