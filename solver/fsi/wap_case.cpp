@@ -39,6 +39,7 @@ WapConfig read_wap_config(TableReader& root) {
     if (c.around % 2 != 0)
       throw InputError(s.where("around") + " must be even (a real FFT round the foil)");
     c.wall_spacing = s.number("wall_spacing", c.wall_spacing, {0.0, 0.2});
+    c.far_field = s.number("far_field", c.far_field, {2.0, 1000.0});
     c.advection_across = s.text("advection_across", c.advection_across, ogrid_upwind_names());
     c.advection_along = s.text("advection_along", c.advection_along, ogrid_upwind_names());
     c.advection_form = s.text("advection_form", c.advection_form, ogrid_form_names());
@@ -88,6 +89,7 @@ void write_wap_config(const WapConfig& c, toml::table& root) {
                                                   {"solver", c.solver},
                                                   {"around", c.around},
                                                   {"wall_spacing", c.wall_spacing},
+                                                  {"far_field", c.far_field},
                                                   {"advection_across", c.advection_across},
                                                   {"advection_along", c.advection_along},
                                                   {"advection_form", c.advection_form},
@@ -178,7 +180,7 @@ WapSetup make_wap_setup(const WaveConfig& waves, const WapConfig& w) {
     const PresetOGrid po = preset_ogrid(w.preset);
     f.ogrid.around = w.around > 0 ? w.around : po.around;
     f.ogrid.wall_spacing = w.wall_spacing > 0 ? w.wall_spacing : po.wall_spacing;
-    f.ogrid.far_field = 20.0;
+    f.ogrid.far_field = w.far_field;
     f.ogrid_advection_across = w.advection_across;
     f.ogrid_advection_along = w.advection_along;
     f.ogrid_advection_form = w.advection_form;

@@ -39,6 +39,10 @@ struct WapConfig {
   std::string solver = "cartesian";
   int around = 0;          // > 0 overrides the O-grid preset's cells round the foil
   double wall_spacing = 0; // > 0 overrides the O-grid preset's first spacing (in xi)
+  // The O-grid's outer boundary, C from the ellipse's centre. 20 keeps the far field out of
+  // the answer (docs/validation.md); smaller values read how much a tighter domain, like the
+  // paper's 10 C x 13 C box, confines the flow.
+  double far_field = 20.0;
   // The O-grid's upwinding across the wall and along it: "upwind3" | "upwind2".
   std::string advection_across = "upwind3", advection_along = "upwind3";
   std::string advection_form = "flux"; // flux | advective (see FlowCase)

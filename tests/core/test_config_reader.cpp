@@ -259,3 +259,21 @@ TEST(ConfigReader, PitchReadingsRoundTrip) {
   const std::string e = error_of("[pitch]\nmoment_scale = 0\n");
   EXPECT_NE(e.find("pitch.moment_scale"), std::string::npos) << e;
 }
+
+// The domain reading (issue 14): the O-grid's outer boundary is a WAP key whose default keeps
+// the 20 C the solver was validated with; the resolved case keeps it and the grid gets it.
+TEST(ConfigReader, OGridFarFieldReachesTheGrid) {
+  const CaseConfig d = parse_case("[simulation]\nsolver = 'ogrid'\n", "x.toml");
+  ASSERT_TRUE(d.wap.has_value());
+  EXPECT_EQ(d.wap->far_field, 20.0);
+  EXPECT_EQ(make_wap_setup(d.waves, *d.wap).flow.ogrid.far_field, 20.0);
+  const CaseConfig c = parse_case("[simulation]\nsolver = 'ogrid'\nfar_field = 5.5\n", "x.toml");
+  std::ostringstream resolved;
+  resolved << to_toml(c);
+  const CaseConfig again = parse_case(resolved.str(), "resolved.toml");
+  EXPECT_EQ(again.wap->far_field, 5.5);
+  EXPECT_EQ(make_wap_setup(again.waves, *again.wap).flow.ogrid.far_field, 5.5);
+  const std::string e = error_of("[simulation]\nfar_field = 1\n");
+  EXPECT_NE(e.find("simulation.far_field"), std::string::npos) << e;
+  EXPECT_NE(e.find("[2, 1000]"), std::string::npos) << e;
+}
