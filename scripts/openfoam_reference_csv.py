@@ -7,7 +7,8 @@ The coefficients follow the reference's definitions (../shared/peers/openfoam/RE
 CT = -Fx / q, CL = Fy / q, and the moment about the moving pivot (x_p, h(t)) from the moment
 about the origin, C_M = [Mz - (x_p Fy - h Fx)] / q. h(t) comes from a wap motion table
 (`t x y angle`, its `y` column), or for a prescribed harmonic case from --harmonic AMP FREQ
-(h = AMP sin(2 pi FREQ t)).
+(h = AMP sin(2 pi FREQ t)). A run restarted at T (scripts/openfoam_map_restart.sh) writes its
+forces into postProcessing/forces/T/; every start-time folder is read and joined in time.
 
 Usage:
   openfoam_reference_csv.py RUN_DIR OUT.csv (--motion TABLE | --harmonic AMP FREQ)
@@ -15,6 +16,7 @@ Usage:
 """
 import argparse
 import math
+import os
 import re
 import sys
 
@@ -29,6 +31,32 @@ def read_vectors(path):
             nums = [float(v) for v in re.findall(r'[-+0-9.eE]+', line.replace('(', ' ').replace(')', ' '))]
             rows.append((nums[0], nums[1:]))
     return rows
+
+
+def read_restarts(forces_dir):
+    """force.dat and moment.dat rows of every start-time folder under forces_dir (a run
+    restarted at T writes forces/T/), joined in time: a later start's rows replace the earlier
+    start's from its first time on."""
+    if not os.path.isdir(forces_dir):
+        sys.exit('%s: no such folder (did the run write forces?)' % forces_dir)
+    starts = []
+    for name in os.listdir(forces_dir):
+        try:
+            starts.append((float(name), name))
+        except ValueError:
+            pass
+    if not starts:
+        sys.exit('%s: no start-time folders' % forces_dir)
+    force, moment = [], []
+    for _, name in sorted(starts):
+        f = read_vectors(os.path.join(forces_dir, name, 'force.dat'))
+        m = read_vectors(os.path.join(forces_dir, name, 'moment.dat'))
+        if not f or not m:
+            continue
+        first = min(f[0][0], m[0][0])
+        force = [r for r in force if r[0] < first] + f
+        moment = [r for r in moment if r[0] < first] + m
+    return force, moment
 
 
 def read_motion(path):
@@ -78,12 +106,10 @@ def main():
     ap.add_argument('--comment', default='')
     a = ap.parse_args()
 
-    base = a.run.rstrip('/') + '/postProcessing/forces/0/'
-    force = read_vectors(base + 'force.dat')
-    moment = read_vectors(base + 'moment.dat')
+    force, moment = read_restarts(a.run.rstrip('/') + '/postProcessing/forces')
     n = min(len(force), len(moment))
     if n < 2:
-        sys.exit('%s: fewer than two force samples' % base)
+        sys.exit('%s/postProcessing/forces: fewer than two force samples' % a.run)
     if a.motion:
         mt, mh = read_motion(a.motion)
         height = lambda t: interp(t, mt, mh)

@@ -2,7 +2,8 @@
 # The validation scripts on synthetic runs whose answers are known: the replay table keeps
 # every digit of irregular output times (the twelfth session's table rounded them to 1e-6,
 # and the reference felt that as an acceleration noise), and the pitch-amplitude readings
-# give the amplitude of a sinusoid by each definition.
+# give the amplitude of a sinusoid by each definition, and the reference's forces are joined
+# across a restart.
 set -u
 src=$1
 fail=0
@@ -49,6 +50,41 @@ ok = ok and len(mot) > 2000 and all(len(m) == 4 and m[1] == '0' for m in mot)
 sys.exit(0 if ok else 1)
 PY
 check "replay table: the rest state, then the run's own rows to every digit, 0.002 apart" $?
+
+# openfoam_reference_csv.py on a restarted run: forces/0 to t = 1.2, forces/1 (the restart at
+# t = 1) from 1 on, with different values; the join takes forces/1 from t = 1, and the
+# coefficients are CT = -Fx/q, CL = Fy/q, CM = [Mz - (0.1 Fy - h Fx)]/q, q = 0.05.
+python3 - "$tmp/of" <<'PY'
+import os, sys
+d = sys.argv[1]
+for start, end, fx in (('0', 1.2, -0.01), ('1', 2.0, -0.02)):
+    os.makedirs(d + '/postProcessing/forces/' + start)
+    with open(d + '/postProcessing/forces/%s/force.dat' % start, 'w') as f, \
+         open(d + '/postProcessing/forces/%s/moment.dat' % start, 'w') as m:
+        f.write('# Time (total) (pressure) (viscous)\n')
+        m.write('# Time (total) (pressure) (viscous)\n')
+        t = float(start)
+        while t <= end + 1e-9:
+            f.write('%g (%g 0.03 0) (%g 0.03 0) (0 0 0)\n' % (t, fx, fx))
+            m.write('%g (0 0 0.004) (0 0 0.004) (0 0 0)\n' % t)
+            t += 0.005
+with open(d + '/motion.txt', 'w') as f:
+    f.write('t x y angle\n0 0 0.5 0\n3 0 0.5 0\n')
+PY
+python3 "$src/scripts/openfoam_reference_csv.py" "$tmp/of" "$tmp/of.csv" --motion "$tmp/of/motion.txt" > /dev/null
+check "openfoam_reference_csv exit 0 on a restarted run" $?
+python3 - "$tmp/of.csv" <<'PY'
+import csv, sys
+rows = [r for r in csv.DictReader(l for l in open(sys.argv[1]) if not l.startswith('#'))]
+at = lambda t: next(r for r in rows if abs(float(r['t']) - t) < 1e-9)
+near = lambda a, b: abs(float(a) - b) < 1e-9
+# before the restart Fx = -0.01: CT 0.2, CM (0.004 - (0.003 - 0.5 * -0.01)) / 0.05 = -0.08
+ok = near(at(0.5)['CT'], 0.2) and near(at(0.5)['CL'], 0.6) and near(at(0.5)['CM'], -0.08)
+# from the restart on Fx = -0.02 (not the first run's rows to 1.2): CT 0.4, CM -0.18
+ok = ok and near(at(1.1)['CT'], 0.4) and near(at(1.1)['CM'], -0.18) and near(at(2.0)['CT'], 0.4)
+sys.exit(0 if ok else (print(at(0.5), at(1.1)) or 1))
+PY
+check "openfoam_reference_csv joins a restart's forces from its start time" $?
 
 python3 "$src/scripts/pitch_amplitude_readings.py" "$tmp/run" > "$tmp/r.csv"
 check "pitch_amplitude_readings exit 0" $?

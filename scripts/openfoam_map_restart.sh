@@ -1,0 +1,57 @@
+#!/bin/bash
+# Start an OpenFOAM replay case on a finer grid at time T from a coarser run's fields at T, so
+# that a finer reference of a late window (the replay's strong episodes) costs only that window.
+#
+# Usage: openfoam_map_restart.sh SOURCE_CASE TARGET_CASE T
+#
+# Both cases come from the peers' make_replay_case.py with the same kinematics table; SOURCE
+# must have written its fields at T (--writeInterval). Both meshes move rigidly with the foil
+# by the same table, so at T they have the same pose and the fields map cell by cell in the lab
+# frame:
+#   1. the target mesh is moved to its pose at T by moveDynamicMesh in one step of length T
+#      (solid-body motion is absolute, so one step lands on the table's pose at T);
+#   2. T/uniform (which would restart with that step's deltaT) and meshPhi are removed;
+#   3. mapFields -consistent interpolates SOURCE's U and p at T onto the target's cells.
+# Then run pimpleFoam in TARGET: it starts from its latest time, T (startFrom latestTime),
+# with its own deltaT; its forces go to postProcessing/forces/T/, which
+# scripts/openfoam_reference_csv.py joins with any earlier start. The first ~0.1 time units
+# carry the coarse run's boundary layer and should be left out of comparisons.
+set -euo pipefail
+if [ $# -ne 3 ]; then
+  sed -n '2,9p' "$0" >&2
+  exit 2
+fi
+src=$(realpath "$1")
+tgt=$(realpath "$2")
+T=$3
+for d in "$src/$T" "$tgt/0" "$tgt/system/controlDict"; do
+  if [ ! -e "$d" ]; then
+    echo "openfoam_map_restart.sh: $d does not exist" >&2
+    exit 1
+  fi
+done
+if [ -e "$tgt/$T" ]; then
+  echo "openfoam_map_restart.sh: $tgt/$T exists already; remove it to map again" >&2
+  exit 1
+fi
+if [ -f /usr/share/openfoam/etc/bashrc ]; then
+  set +u
+  # shellcheck disable=SC1091
+  source /usr/share/openfoam/etc/bashrc > /dev/null 2>&1 || true
+  set -u
+fi
+cd "$tgt"
+cp system/controlDict system/controlDict.run
+trap 'cp system/controlDict.run system/controlDict' EXIT
+sed -e "s/^endTime .*/endTime         $T;/" -e "s/^deltaT .*/deltaT          $T;/" \
+  -e "s/^adjustTimeStep .*/adjustTimeStep  no;/" -e "s/^writeControl .*/writeControl    timeStep;/" \
+  -e "s/^writeInterval .*/writeInterval   1;/" system/controlDict.run > system/controlDict
+moveDynamicMesh -noFunctionObjects > log.moveDynamicMesh 2>&1
+if [ ! -f "$T/polyMesh/points" ]; then
+  echo "openfoam_map_restart.sh: moveDynamicMesh wrote no $T/polyMesh/points (log.moveDynamicMesh)" >&2
+  exit 1
+fi
+rm -rf "$T/uniform" "$T"/meshPhi*
+cp 0/U 0/p "$T/"
+mapFields "$src" -sourceTime "$T" -consistent > log.mapFields 2>&1
+echo "mapped $src at t = $T onto $tgt (log.mapFields); now run pimpleFoam in $tgt"
