@@ -44,6 +44,27 @@ struct Face2 {
     return flux > 0 ? 0.5 * (3.0 * c - m1) : 0.5 * (3.0 * p1 - p2);
   }
 };
+// Face3 with Koren's limiter: the same third-order value where omega is smooth and monotone
+// across the stencil, bounded by the two neighbours of the face where it is not (no new
+// extremum is made: at a local extremum of the upwind cell, first-order upwinding). The
+// unlimited scheme is dispersive, and in a thin shear layer a few cells thick its overshoots
+// are vorticity of the wrong sign next to the layer; the limiter removes them at the price of
+// clipping real peaks by a cell's worth.
+struct FaceKoren {
+  static double limited(double up2, double up, double down) {
+    // value = up + phi(r) (up - up2) / 2, r = (down - up) / (up - up2),
+    // phi = max(0, min(2 r, (1 + 2 r) / 3, 2)) (Koren 1993), written without the division
+    const double d_up = up - up2, d_down = down - up;
+    if (d_up * d_down <= 0.0)
+      return up;
+    const double a = std::abs(d_up), b = std::abs(d_down);
+    const double slope = std::min({2.0 * b, (a + 2.0 * b) / 3.0, 2.0 * a});
+    return up + 0.5 * std::copysign(slope, d_up);
+  }
+  double operator()(double flux, double m1, double c, double p1, double p2) const {
+    return flux > 0 ? limited(m1, c, p1) : limited(p2, p1, c);
+  }
+};
 } // namespace
 
 double ogrid_stable_dt(const OGrid& g, double nu, double u_max, double cfl) {
@@ -63,6 +84,10 @@ double ogrid_stable_dt(const OGrid& g, double nu, double u_max, double cfl) {
 double ogrid_ab2_cfl_limit(int advection_order) {
   // From a scan of the AB2 amplification factor over the symbols of the two stencils below
   // (wavenumbers 0..pi in both directions, every split of the CFL number between them).
+  // The limited scheme is the third-order one where omega is smooth and first-order
+  // upwinding at extrema; the lower of the two limits (0.58, 0.5) holds for both.
+  if (advection_order == kOGridKoren)
+    return 0.5;
   return advection_order == 2 ? 0.25 : 0.58;
 }
 
@@ -71,7 +96,7 @@ double ogrid_ab2_cfl_limit(const OGridFlowParams& p) {
 }
 
 const std::vector<std::string>& ogrid_upwind_names() {
-  static const std::vector<std::string> names = {"upwind3", "upwind2"};
+  static const std::vector<std::string> names = {"upwind3", "upwind2", "koren3"};
   return names;
 }
 
@@ -85,13 +110,21 @@ int ogrid_upwind_order(const std::string& name) {
     return 3;
   if (name == "upwind2")
     return 2;
-  throw std::invalid_argument("O-grid: unknown upwinding '" + name + "' (upwind3, upwind2)");
+  if (name == "koren3")
+    return kOGridKoren;
+  throw std::invalid_argument("O-grid: unknown upwinding '" + name +
+                              "' (upwind3, upwind2, koren3)");
 }
 
 std::string ogrid_upwind_name(int order) {
-  if (order != 2 && order != 3)
-    throw std::invalid_argument("O-grid: the advection orders must be 2 or 3");
-  return order == 2 ? "upwind2" : "upwind3";
+  if (order == 2)
+    return "upwind2";
+  if (order == 3)
+    return "upwind3";
+  if (order == kOGridKoren)
+    return "koren3";
+  throw std::invalid_argument("O-grid: the advection codes are 2, 3 and " +
+                              std::to_string(kOGridKoren) + " (koren3)");
 }
 
 OGridAdvectionForm ogrid_advection_form(const std::string& name) {
@@ -114,9 +147,14 @@ OGridFlow::OGridFlow(const OGridSpec& spec, OGridFlowParams params, const Pose& 
     : grid_(spec), params_(std::move(params)), poisson_(grid_) {
   if (!(params_.nu > 0) || !(params_.dt > 0))
     throw std::invalid_argument("O-grid flow: nu and dt must be positive");
-  for (int order : {params_.advection_across, params_.advection_along})
-    if (order != 2 && order != 3)
-      throw std::invalid_argument("O-grid flow: the advection orders must be 2 or 3");
+  for (int order : {params_.advection_across, params_.advection_along}) {
+    if (order != 2 && order != 3 && order != kOGridKoren)
+      throw std::invalid_argument("O-grid flow: the advection codes must be 2, 3 or " +
+                                  std::to_string(kOGridKoren));
+    if (order == kOGridKoren && params_.advection_form != OGridAdvectionForm::flux)
+      throw std::invalid_argument(
+          "O-grid flow: koren3 limits face values, so it needs the flux form");
+  }
   substep_cfl_ = std::min(params_.target_cfl, 0.7 * ogrid_ab2_cfl_limit(params_));
   const int nodes = grid_.nodes(), n = grid_.n();
   omega_.assign(nodes, 0.0);
@@ -399,9 +437,25 @@ double OGridFlow::rhs(std::vector<double>& r) const {
   // One loop per pair of schemes (a functor type each, so the stencils are inlined).
   const bool across2 = params_.advection_across == 2, along2 = params_.advection_along == 2;
   if (params_.advection_form == OGridAdvectionForm::flux) {
-    if (across2)
-      return along2 ? flux_rhs<Face2, Face2>(r) : flux_rhs<Face2, Face3>(r);
-    return along2 ? flux_rhs<Face3, Face2>(r) : flux_rhs<Face3, Face3>(r);
+    const auto with_across = [&](auto across) {
+      using Across = decltype(across);
+      switch (params_.advection_along) {
+      case 2:
+        return flux_rhs<Across, Face2>(r);
+      case kOGridKoren:
+        return flux_rhs<Across, FaceKoren>(r);
+      default:
+        return flux_rhs<Across, Face3>(r);
+      }
+    };
+    switch (params_.advection_across) {
+    case 2:
+      return with_across(Face2{});
+    case kOGridKoren:
+      return with_across(FaceKoren{});
+    default:
+      return with_across(Face3{});
+    }
   }
   if (across2)
     return along2 ? advective_rhs<Upwind2, Upwind2>(r) : advective_rhs<Upwind2, Upwind3>(r);

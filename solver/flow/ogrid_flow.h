@@ -60,7 +60,8 @@ struct OGridFlowParams {
   // stability limit of Adams-Bashforth 2 with the chosen upwinding, whichever is lower.
   double target_cfl = 0.4;
   // Upwinding of the advective term in each index direction: across the wall (xi) and along
-  // it (eta); 3 (third order, the default) or 2 (second order, more dissipative).
+  // it (eta); 3 (third order, the default), 2 (second order, more dissipative) or
+  // kOGridKoren (third order with Koren's limiter, flux form only).
   int advection_across = 3;
   int advection_along = 3;
   OGridAdvectionForm advection_form = OGridAdvectionForm::flux;
@@ -80,8 +81,13 @@ double ogrid_stable_dt(const OGrid& g, double nu, double u_max, double cfl);
 double ogrid_ab2_cfl_limit(int advection_order);
 double ogrid_ab2_cfl_limit(const OGridFlowParams& p);
 
+// The code of "koren3" among the advection orders: the third-order face value of the flux
+// form with Koren's limiter (no new extrema; flux form only).
+inline constexpr int kOGridKoren = 4;
+
 // The names case files give the O-grid's schemes, the default first: the upwinding of each
-// direction ("upwind3" third order, "upwind2" second) and the form of the advective term.
+// direction ("upwind3" third order, "upwind2" second, "koren3" third order limited) and the
+// form of the advective term.
 const std::vector<std::string>& ogrid_upwind_names();
 const std::vector<std::string>& ogrid_form_names();
 // "upwind3" -> 3, "upwind2" -> 2, and back; "flux" / "advective" -> the form. A name not in

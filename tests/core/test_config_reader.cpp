@@ -229,6 +229,11 @@ TEST(ConfigReader, OGridAdvectionPerDirection) {
   const std::string e = error_of(head + "advection_along = 'upwind1'\n");
   EXPECT_NE(e.find("ogrid.advection_along"), std::string::npos) << e;
   EXPECT_NE(e.find("upwind2"), std::string::npos) << e;
+  // the limited scheme limits face values: the advective form has none
+  EXPECT_EQ(orders("advection = 'koren3'\n"), std::pair(kOGridKoren, kOGridKoren));
+  const std::string k = error_of(head + "advection = 'koren3'\nadvection_form = 'advective'\n");
+  EXPECT_NE(k.find("ogrid.advection_form"), std::string::npos) << k;
+  EXPECT_NE(k.find("koren3"), std::string::npos) << k;
 }
 
 // One mapping between the scheme names of case files and the solver's parameters.
@@ -239,7 +244,7 @@ TEST(ConfigReader, OGridSchemeNamesMapOneToOne) {
   EXPECT_EQ(ogrid_advection_form(ogrid_form_names().front()), OGridAdvectionForm::flux);
   EXPECT_EQ(ogrid_advection_form("advective"), OGridAdvectionForm::advective);
   EXPECT_THROW(ogrid_upwind_order("upwind1"), std::invalid_argument);
-  EXPECT_THROW(ogrid_upwind_name(4), std::invalid_argument);
+  EXPECT_THROW(ogrid_upwind_name(5), std::invalid_argument);
   EXPECT_THROW(ogrid_advection_form("conservative"), std::invalid_argument);
 }
 

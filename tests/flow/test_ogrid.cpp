@@ -185,8 +185,8 @@ TEST(OGridFlow, AcceleratedEllipseFeelsThePotentialFlowAddedMass) {
 
 // Both advection schemes (third- and second-order upwinding).
 TEST(OGridFlow, SymmetricFoilHasNoLiftAndADrag) {
-  double drag[2] = {0, 0};
-  for (int order : {3, 2}) {
+  double drag[3] = {0, 0, 0}; // upwind2, upwind3, koren3
+  for (int order : {3, 2, kOGridKoren}) {
     OGridFlowParams p;
     p.nu = 1e-3;
     p.advection_across = p.advection_along = order;
@@ -201,16 +201,21 @@ TEST(OGridFlow, SymmetricFoilHasNoLiftAndADrag) {
     EXPECT_GT(F.force.x, 0.0);
     EXPECT_GT(F.viscous_force.x, 0.0);
     EXPECT_LT(F.force.x, 0.2);
-    drag[order - 2] = F.force.x;
+    drag[order == kOGridKoren ? 2 : order - 2] = F.force.x;
   }
   // An attached, steady-ish boundary layer: the scheme hardly matters.
-  std::printf("drag at t = 0.5: upwind3 %.6f, upwind2 %.6f\n", drag[1], drag[0]);
+  std::printf("drag at t = 0.5: upwind3 %.6f, upwind2 %.6f, koren3 %.6f\n", drag[1], drag[0],
+              drag[2]);
   EXPECT_NEAR(drag[0], drag[1], 0.05 * drag[1]);
+  EXPECT_NEAR(drag[2], drag[1], 0.05 * drag[1]);
   OGridFlowParams bad;
   bad.advection_along = 1;
   EXPECT_THROW(OGridFlow(coarse_spec(), bad, Pose{}), std::invalid_argument);
   bad.advection_along = 3;
-  bad.advection_across = 4;
+  bad.advection_across = 5;
+  EXPECT_THROW(OGridFlow(coarse_spec(), bad, Pose{}), std::invalid_argument);
+  bad.advection_across = kOGridKoren; // limits face values: the flux form only
+  bad.advection_form = OGridAdvectionForm::advective;
   EXPECT_THROW(OGridFlow(coarse_spec(), bad, Pose{}), std::invalid_argument);
 }
 
@@ -221,6 +226,8 @@ TEST(OGridFlow, AdamsBashforthLimitsOfTheUpwindSchemes) {
   using C = std::complex<double>;
   auto symbol = [](int order, double k) {
     const C e1 = std::exp(C(0, -k)), e2 = std::exp(C(0, -2 * k)), f1 = std::exp(C(0, k));
+    if (order == 1)
+      return 1.0 - e1;
     return order == 3 ? (e2 - 6.0 * e1 + 3.0 + 2.0 * f1) / 6.0 : 0.5 * (3.0 - 4.0 * e1 + e2);
   };
   auto worst_growth = [&](int across, int along, double cfl) {
@@ -241,6 +248,14 @@ TEST(OGridFlow, AdamsBashforthLimitsOfTheUpwindSchemes) {
     const double lim = ogrid_ab2_cfl_limit(order);
     EXPECT_LE(worst_growth(order, order, 0.99 * lim), 1.0 + 1e-9) << "order " << order;
     EXPECT_GT(worst_growth(order, order, 1.05 * lim), 1.0 + 1e-4) << "order " << order;
+  }
+  // koren3 is third-order upwinding where omega is smooth and first-order at extrema: its
+  // limit holds for both (first order alone: 0.5).
+  {
+    const double lim = ogrid_ab2_cfl_limit(kOGridKoren);
+    EXPECT_LE(worst_growth(1, 1, 0.99 * lim), 1.0 + 1e-9);
+    EXPECT_GT(worst_growth(1, 1, 1.05 * lim), 1.0 + 1e-4);
+    EXPECT_LE(worst_growth(3, 3, 0.99 * lim), 1.0 + 1e-9);
   }
   // A different order in each direction: the lower of the two limits.
   for (auto [across, along] : {std::pair{2, 3}, std::pair{3, 2}}) {
@@ -464,6 +479,57 @@ TEST(OGridFlow, AddedVortexIsCarriedByTheStream) {
     EXPECT_NEAR(c1.y - c0.y, 0.0, 0.03);
     EXPECT_NEAR(g1, g0, 0.02 * std::abs(g0));
   }
+}
+
+// A patch of uniform vorticity with a sharp edge carried by the stream: third-order upwinding
+// rings at the edge (vorticity of the wrong sign beside the patch, and above its level inside),
+// the limited scheme makes no new extremum (to the small excess that Adams-Bashforth 2, which
+// is not a monotone time scheme, allows) and still carries the patch as far.
+TEST(OGridFlow, LimitedSchemeMakesNoNewExtremaAtASharpEdge) {
+  struct Result {
+    double lo, hi, centroid_x;
+  };
+  auto run = [](int scheme) {
+    OGridSpec s = coarse_spec();
+    s.around = 128;
+    OGridFlowParams p;
+    p.nu = 1e-6;
+    p.advection_across = p.advection_along = scheme;
+    p.dt = ogrid_stable_dt(OGrid(s), p.nu, 2.0, 0.4);
+    OGridFlow f(s, p, Pose{});
+    const Vec2 c0{-1.6, 1.0};
+    f.add_vorticity([&](Vec2 x) { return std::hypot(x.x - c0.x, x.y - c0.y) < 0.3 ? 1.0 : 0.0; });
+    while (f.time() < 0.6 - 1e-9)
+      f.step(Pose{});
+    // within 0.6 of where the stream has taken the patch: away from the wall's vorticity
+    const OGrid& g = f.grid();
+    const Vec2 c{c0.x + f.time(), c0.y};
+    Result r{0.0, 0.0, 0.0};
+    double W = 0.0;
+    for (int j = 1; j < g.m(); ++j)
+      for (int i = 0; i < g.n(); ++i) {
+        const int k = i + g.n() * j;
+        const Vec2 X = g.position(k);
+        if (std::hypot(X.x - c.x, X.y - c.y) > 0.6)
+          continue;
+        const double w = f.vorticity()[k];
+        r.lo = std::min(r.lo, w);
+        r.hi = std::max(r.hi, w);
+        const double area = g.h2(k) * g.dxi_dj(j) * g.d_eta();
+        W += w * area;
+        r.centroid_x += w * area * X.x;
+      }
+    r.centroid_x /= W;
+    std::printf("%s: omega in [%.4f, %.4f] near the patch, centroid x %.4f\n",
+                ogrid_upwind_name(scheme).c_str(), r.lo, r.hi, r.centroid_x);
+    return r;
+  };
+  const Result third = run(3), limited = run(kOGridKoren);
+  EXPECT_LT(third.lo, -0.02); // the ringing the limiter is there for
+  EXPECT_GT(limited.lo, -0.005);
+  EXPECT_LT(limited.hi, 1.005);
+  EXPECT_LT(limited.hi, third.hi);
+  EXPECT_NEAR(limited.centroid_x, third.centroid_x, 0.01);
 }
 
 TEST(LambOseen, VelocityHasTheVortexCirculationAndVorticity) {
