@@ -52,6 +52,16 @@ void print_comparison(const QuantityComparison& q) {
               q.name.c_str(), q.mean, q.mean_ref, q.rms, q.rms_ref, q.amplitude, q.amplitude_ref,
               q.correlation, q.rel_rms_diff);
 }
+// Calls f(k, X, area) for every interior node within `radius` of `c` (lab frame, body at rest).
+template <class F> void for_nodes_near(const OGrid& g, Vec2 c, double radius, F&& f) {
+  for (int j = 1; j < g.m(); ++j)
+    for (int i = 0; i < g.n(); ++i) {
+      const int k = i + g.n() * j;
+      const Vec2 X = g.position(k);
+      if (std::hypot(X.x - c.x, X.y - c.y) <= radius)
+        f(k, X, g.h2(k) * g.dxi_dj(j) * g.d_eta());
+    }
+}
 } // namespace
 
 TEST(OGrid, GeometryPutsTheWallOnTheEllipse) {
@@ -451,18 +461,13 @@ TEST(OGridFlow, AddedVortexIsCarriedByTheStream) {
     auto measure = [&](Vec2 c, Vec2& centroid, double& circulation) {
       double W = 0, sx = 0, sy = 0;
       circulation = 0;
-      for (int j = 1; j < g.m(); ++j)
-        for (int i = 0; i < g.n(); ++i) {
-          const int k = i + g.n() * j;
-          const Vec2 X = g.position(k);
-          if (std::hypot(X.x - c.x, X.y - c.y) > 0.6)
-            continue;
-          const double area = g.h2(k) * g.dxi_dj(j) * g.d_eta(), w = f.vorticity()[k] * area;
-          circulation += w;
-          W += w;
-          sx += w * X.x;
-          sy += w * X.y;
-        }
+      for_nodes_near(g, c, 0.6, [&](int k, Vec2 X, double area) {
+        const double w = f.vorticity()[k] * area;
+        circulation += w;
+        W += w;
+        sx += w * X.x;
+        sy += w * X.y;
+      });
       centroid = {sx / W, sy / W};
     };
     Vec2 c0, c1;
@@ -506,19 +511,13 @@ TEST(OGridFlow, LimitedSchemeMakesNoNewExtremaAtASharpEdge) {
     const Vec2 c{c0.x + f.time(), c0.y};
     Result r{0.0, 0.0, 0.0};
     double W = 0.0;
-    for (int j = 1; j < g.m(); ++j)
-      for (int i = 0; i < g.n(); ++i) {
-        const int k = i + g.n() * j;
-        const Vec2 X = g.position(k);
-        if (std::hypot(X.x - c.x, X.y - c.y) > 0.6)
-          continue;
-        const double w = f.vorticity()[k];
-        r.lo = std::min(r.lo, w);
-        r.hi = std::max(r.hi, w);
-        const double area = g.h2(k) * g.dxi_dj(j) * g.d_eta();
-        W += w * area;
-        r.centroid_x += w * area * X.x;
-      }
+    for_nodes_near(g, c, 0.6, [&](int k, Vec2 X, double area) {
+      const double w = f.vorticity()[k];
+      r.lo = std::min(r.lo, w);
+      r.hi = std::max(r.hi, w);
+      W += w * area;
+      r.centroid_x += w * area * X.x;
+    });
     r.centroid_x /= W;
     std::printf("%s: omega in [%.4f, %.4f] near the patch, centroid x %.4f\n",
                 ogrid_upwind_name(scheme).c_str(), r.lo, r.hi, r.centroid_x);
