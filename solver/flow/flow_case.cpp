@@ -121,10 +121,10 @@ FlowCase read_flow_case(TableReader& root) {
     c.ogrid_advection_across = o.text("advection_across", across, ogrid_upwind_names());
     c.ogrid_advection_along = o.text("advection_along", along, ogrid_upwind_names());
     c.ogrid_advection_form = o.text("advection_form", c.ogrid_advection_form, ogrid_form_names());
-    if ((c.ogrid_advection_across == "koren3" || c.ogrid_advection_along == "koren3") &&
-        c.ogrid_advection_form != "flux")
-      throw InputError(o.where("advection_form") +
-                       " must be \"flux\" with koren3 (it limits the flux form's face values)");
+    if (const auto why = ogrid_scheme_conflict(c.ogrid_advection_across, c.ogrid_advection_along,
+                                               c.ogrid_advection_form);
+        !why.empty())
+      throw InputError(o.where("advection_form") + why);
     c.ogrid_sample_dx = o.number("sample_dx", c.ogrid_sample_dx, {1e-4, 1.0});
     o.finish();
     if (c.solver == "ogrid") {

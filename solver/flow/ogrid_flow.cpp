@@ -127,6 +127,13 @@ std::string ogrid_upwind_name(int order) {
                               std::to_string(kOGridKoren) + " (koren3)");
 }
 
+std::string ogrid_scheme_conflict(const std::string& across, const std::string& along,
+                                  const std::string& form) {
+  if ((across == "koren3" || along == "koren3") && form != "flux")
+    return " must be \"flux\" with koren3 (it limits the flux form's face values)";
+  return "";
+}
+
 OGridAdvectionForm ogrid_advection_form(const std::string& name) {
   if (name == "flux")
     return OGridAdvectionForm::flux;

@@ -95,6 +95,10 @@ const std::vector<std::string>& ogrid_form_names();
 int ogrid_upwind_order(const std::string& name);
 std::string ogrid_upwind_name(int order);
 OGridAdvectionForm ogrid_advection_form(const std::string& name);
+// Why a combination of scheme names cannot run, for the readers to append to the key's
+// location ("" when it can): koren3 limits the flux form's face values, so it needs that form.
+std::string ogrid_scheme_conflict(const std::string& across, const std::string& along,
+                                  const std::string& form);
 
 // The scheme's name for logs and metrics: "upwind3", "upwind2", or
 // "upwind2-across/upwind3-along" when the directions differ; " flux" appended for the flux form.

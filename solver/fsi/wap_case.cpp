@@ -43,10 +43,10 @@ WapConfig read_wap_config(TableReader& root) {
     c.advection_across = s.text("advection_across", c.advection_across, ogrid_upwind_names());
     c.advection_along = s.text("advection_along", c.advection_along, ogrid_upwind_names());
     c.advection_form = s.text("advection_form", c.advection_form, ogrid_form_names());
-    if ((c.advection_across == "koren3" || c.advection_along == "koren3") &&
-        c.advection_form != "flux")
-      throw InputError(s.where("advection_form") +
-                       " must be \"flux\" with koren3 (it limits the flux form's face values)");
+    if (const auto why =
+            ogrid_scheme_conflict(c.advection_across, c.advection_along, c.advection_form);
+        !why.empty())
+      throw InputError(s.where("advection_form") + why);
     c.heave_box = s.number("heave_box", c.heave_box, {0.5, 6.0});
     c.re = s.number("re", c.re, {1.0, 1e7});
     c.dx = s.number("dx", c.dx, {0.0, 0.5});

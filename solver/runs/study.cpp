@@ -90,10 +90,10 @@ StudyConfig parse_study(std::string_view text, const std::string& origin) {
   w.advection_across = study.text("advection_across", w.advection_across, ogrid_upwind_names());
   w.advection_along = study.text("advection_along", w.advection_along, ogrid_upwind_names());
   w.advection_form = study.text("advection_form", w.advection_form, ogrid_form_names());
-  if ((w.advection_across == "koren3" || w.advection_along == "koren3") &&
-      w.advection_form != "flux")
-    throw InputError(study.where("advection_form") +
-                     " must be \"flux\" with koren3 (it limits the flux form's face values)");
+  if (const auto why =
+          ogrid_scheme_conflict(w.advection_across, w.advection_along, w.advection_form);
+      !why.empty())
+    throw InputError(study.where("advection_form") + why);
   w.transient_periods = study.number("transient_periods", w.transient_periods, {0.0, 1000.0});
   w.averaging_periods =
       static_cast<int>(study.integer("averaging_periods", w.averaging_periods, 1, 1000));

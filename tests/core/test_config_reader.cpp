@@ -1,6 +1,7 @@
 #include "case_config.h"
 #include "config_reader.h"
 #include "error.h"
+#include "study.h"
 
 #include <filesystem>
 #include <fstream>
@@ -234,6 +235,33 @@ TEST(ConfigReader, OGridAdvectionPerDirection) {
   const std::string k = error_of(head + "advection = 'koren3'\nadvection_form = 'advective'\n");
   EXPECT_NE(k.find("ogrid.advection_form"), std::string::npos) << k;
   EXPECT_NE(k.find("koren3"), std::string::npos) << k;
+}
+
+// The WAP case's and the study's readers refuse koren3 with the advective form as the flow
+// case's does, each naming its own key (one check, ogrid_scheme_conflict, behind all three).
+TEST(ConfigReader, EveryReaderNeedsTheFluxFormForKoren3) {
+  const std::string wap = "[sea_state]\nhs_wind = 1.5\n[pitch]\nf_ratio = 5.0\n[simulation]\n"
+                          "solver = 'ogrid'\nadvection_along = 'koren3'\n";
+  EXPECT_EQ(error_of(wap), "");
+  const std::string e = error_of(wap + "advection_form = 'advective'\n");
+  EXPECT_NE(e.find("simulation.advection_form"), std::string::npos) << e;
+  EXPECT_NE(e.find("koren3"), std::string::npos) << e;
+
+  const std::string study = "[study]\nf_ratios = [5.0]\nrealizations = [1]\nsolver = 'ogrid'\n"
+                            "advection_across = 'koren3'\n";
+  const std::string seas = "[[sea_state]]\nname = 'SS2'\nhs_wind = 1.5\n";
+  auto study_error = [](const std::string& text) -> std::string {
+    try {
+      parse_study(text, "study.toml");
+    } catch (const InputError& err) {
+      return err.what();
+    }
+    return "";
+  };
+  EXPECT_EQ(study_error(study + seas), "");
+  const std::string s = study_error(study + "advection_form = 'advective'\n" + seas);
+  EXPECT_NE(s.find("study.advection_form"), std::string::npos) << s;
+  EXPECT_NE(s.find("koren3"), std::string::npos) << s;
 }
 
 // One mapping between the scheme names of case files and the solver's parameters.
