@@ -54,12 +54,13 @@ struct FaceKoren {
   static double limited(double up2, double up, double down) {
     // value = up + phi(r) (up - up2) / 2, r = (down - up) / (up - up2),
     // phi = max(0, min(2 r, (1 + 2 r) / 3, 2)) (Koren 1993), written without the division
+    // At an extremum (d_up d_down <= 0) the value is `up`: a select, not a branch, because
+    // in the far field, where omega is round-off, the sign of d_up d_down is a coin toss.
     const double d_up = up - up2, d_down = down - up;
-    if (d_up * d_down <= 0.0)
-      return up;
+    const double half = d_up * d_down > 0.0 ? 0.5 : 0.0;
     const double a = std::abs(d_up), b = std::abs(d_down);
     const double slope = std::min({2.0 * b, (a + 2.0 * b) / 3.0, 2.0 * a});
-    return up + 0.5 * std::copysign(slope, d_up);
+    return up + half * std::copysign(slope, d_up);
   }
   double operator()(double flux, double m1, double c, double p1, double p2) const {
     return flux > 0 ? limited(m1, c, p1) : limited(p2, p1, c);
