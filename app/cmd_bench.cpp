@@ -28,6 +28,7 @@ struct BenchOptions {
   bool render = false;
   std::string solver = "cartesian";
   int around = 256;
+  std::string advection = "koren3";
   std::string advection_form = "flux";
 };
 
@@ -55,7 +56,11 @@ int bench_ogrid(const BenchOptions& o) {
   spec.around = o.around;
   OGridFlowParams p;
   p.nu = 1e-4;
+  p.advection_across = p.advection_along = ogrid_upwind_order(o.advection);
   p.advection_form = ogrid_advection_form(o.advection_form);
+  if (const auto why = ogrid_scheme_conflict(o.advection, o.advection, o.advection_form);
+      !why.empty())
+    throw InputError("wap bench: --advection-form" + why);
   const OGrid g(spec);
   p.dt = ogrid_stable_dt(g, p.nu, 3.0, 0.2);
   const auto pose_at = bench_pose;
@@ -191,6 +196,11 @@ Action add_bench(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--around", o->around, "ogrid: cells round the foil (even)")
       ->check(CLI::Range(16, 8192))
+      ->capture_default_str();
+  cmd->add_option(
+         "--advection", o->advection,
+         "ogrid: the upwinding of the vorticity's advection (docs/cases.md, ogrid.advection)")
+      ->check(CLI::IsMember(ogrid_upwind_names()))
       ->capture_default_str();
   cmd->add_option("--advection-form", o->advection_form,
                   "ogrid: the advective term at the nodes (advective) or as face fluxes (flux)")

@@ -66,6 +66,8 @@ bad "--fp-swell" sea-state --fp-swell 0
 bad "--bogus" sea-state --bogus 1
 bad "--st" levbm --st -1
 bad "hs_wind" sea-state --hs-swell 0 --hs-wind 0
+bad "--advection-form" bench --solver ogrid --around 32 --advection-form advective
+bad "--advection" bench --solver ogrid --advection upwind1
 # measured spectra: the shipped sample, every record as JSON, and bad input
 "$WAP" sea-state --spectrum "$src/assets/spectra/sample_ndbc_swden.txt" --chord 1 --speed 1.5 \
   --record 0 --json > "$tmp/m.json"; check "sea-state --spectrum sample exit 0" $?

@@ -43,9 +43,9 @@ struct FlowCase {
   std::string frame = "inertial";
   // [ogrid]
   OGridSpec ogrid;
-  // [ogrid] advection = "upwind3" | "upwind2" sets both directions; advection_across (xi) and
-  // advection_along (eta) override one each.
-  std::string ogrid_advection_across = "upwind3", ogrid_advection_along = "upwind3";
+  // [ogrid] advection = "koren3" | "upwind3" | "upwind2" sets both directions;
+  // advection_across (xi) and advection_along (eta) override one each.
+  std::string ogrid_advection_across = "koren3", ogrid_advection_along = "koren3";
   std::string ogrid_advection_form = "flux"; // [ogrid] advection_form: flux | advective
   double ogrid_sample_dx = 0.01; // spacing of the field snapshots sampled from the O-grid
   // [domain]

@@ -97,7 +97,7 @@ double ogrid_ab2_cfl_limit(const OGridFlowParams& p) {
 }
 
 const std::vector<std::string>& ogrid_upwind_names() {
-  static const std::vector<std::string> names = {"upwind3", "upwind2", "koren3"};
+  static const std::vector<std::string> names = {"koren3", "upwind3", "upwind2"};
   return names;
 }
 
@@ -131,7 +131,8 @@ std::string ogrid_upwind_name(int order) {
 std::string ogrid_scheme_conflict(const std::string& across, const std::string& along,
                                   const std::string& form) {
   if ((across == "koren3" || along == "koren3") && form != "flux")
-    return " must be \"flux\" with koren3 (it limits the flux form's face values)";
+    return " must be \"flux\" with koren3, the default scheme (it limits the flux form's face "
+           "values); for the advective form choose \"upwind3\" or \"upwind2\" as the advection";
   return "";
 }
 

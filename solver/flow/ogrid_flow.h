@@ -52,6 +52,10 @@ namespace wap {
 // volume fluxes come from psi at the cell corners (flux: conserves the circulation exactly).
 enum class OGridAdvectionForm { advective, flux };
 
+// The code of "koren3" among the advection orders: the third-order face value of the flux
+// form with Koren's limiter (no new extrema; flux form only).
+inline constexpr int kOGridKoren = 4;
+
 struct OGridFlowParams {
   double nu = 1e-4;
   double dt = 1e-4;
@@ -60,10 +64,12 @@ struct OGridFlowParams {
   // stability limit of Adams-Bashforth 2 with the chosen upwinding, whichever is lower.
   double target_cfl = 0.4;
   // Upwinding of the advective term in each index direction: across the wall (xi) and along
-  // it (eta); 3 (third order, the default), 2 (second order, more dissipative) or
-  // kOGridKoren (third order with Koren's limiter, flux form only).
-  int advection_across = 3;
-  int advection_along = 3;
+  // it (eta); kOGridKoren (third order with Koren's limiter, flux form only: the default since
+  // the sixteenth session, because it is the scheme whose results converge towards the
+  // body-fitted reference under refinement, docs/validation.md), 3 (third order unlimited,
+  // the default before) or 2 (second order, more dissipative).
+  int advection_across = kOGridKoren;
+  int advection_along = kOGridKoren;
   OGridAdvectionForm advection_form = OGridAdvectionForm::flux;
   std::function<Vec2(double)> freestream = [](double) { return Vec2{1.0, 0.0}; };
 };
@@ -80,10 +86,6 @@ double ogrid_stable_dt(const OGrid& g, double nu, double u_max, double cfl);
 // puts all of the CFL number on that direction).
 double ogrid_ab2_cfl_limit(int advection_order);
 double ogrid_ab2_cfl_limit(const OGridFlowParams& p);
-
-// The code of "koren3" among the advection orders: the third-order face value of the flux
-// form with Koren's limiter (no new extrema; flux form only).
-inline constexpr int kOGridKoren = 4;
 
 // The names case files give the O-grid's schemes, the default first: the upwinding of each
 // direction ("upwind3" third order, "upwind2" second, "koren3" third order limited) and the

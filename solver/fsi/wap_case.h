@@ -43,8 +43,8 @@ struct WapConfig {
   // the answer (docs/validation.md); smaller values read how much a tighter domain, like the
   // paper's 10 C x 13 C box, confines the flow.
   double far_field = 20.0;
-  // The O-grid's upwinding across the wall and along it: "upwind3" | "upwind2".
-  std::string advection_across = "upwind3", advection_along = "upwind3";
+  // The O-grid's upwinding across the wall and along it: "koren3" | "upwind3" | "upwind2".
+  std::string advection_across = "koren3", advection_along = "koren3";
   std::string advection_form = "flux"; // flux | advective (see FlowCase)
   double heave_box = 0.8; // heave frame: half-height of the refined box round the pivot, C
   double re = 1e4;

@@ -214,13 +214,14 @@ TEST(ConfigReader, OGridAdvectionPerDirection) {
     return std::pair{ogrid_upwind_order(c.flow->ogrid_advection_across),
                      ogrid_upwind_order(c.flow->ogrid_advection_along)};
   };
-  EXPECT_EQ(orders(""), std::pair(3, 3));
+  EXPECT_EQ(orders(""), std::pair(kOGridKoren, kOGridKoren)); // the default since session 16
   EXPECT_EQ(orders("advection = 'upwind2'\n"), std::pair(2, 2));
-  EXPECT_EQ(orders("advection_across = 'upwind2'\n"), std::pair(2, 3));
-  EXPECT_EQ(orders("advection_along = 'upwind2'\n"), std::pair(3, 2));
+  EXPECT_EQ(orders("advection_across = 'upwind2'\n"), std::pair(2, kOGridKoren));
+  EXPECT_EQ(orders("advection_along = 'upwind2'\n"), std::pair(kOGridKoren, 2));
   EXPECT_EQ(orders("advection_along = 'upwind3'\nadvection = 'upwind2'\n"), std::pair(2, 3));
-  const CaseConfig c =
-      parse_case(head + "advection_across = 'upwind2'\nadvection_form = 'advective'\n", "x.toml");
+  const CaseConfig c = parse_case(head + "advection = 'upwind3'\nadvection_across = 'upwind2'\n"
+                                         "advection_form = 'advective'\n",
+                                  "x.toml");
   std::ostringstream resolved;
   resolved << to_toml(c);
   const CaseConfig again = parse_case(resolved.str(), "resolved.toml");
@@ -268,7 +269,7 @@ TEST(ConfigReader, EveryReaderNeedsTheFluxFormForKoren3) {
 TEST(ConfigReader, OGridSchemeNamesMapOneToOne) {
   for (const std::string& name : ogrid_upwind_names())
     EXPECT_EQ(ogrid_upwind_name(ogrid_upwind_order(name)), name);
-  EXPECT_EQ(ogrid_upwind_names().front(), "upwind3"); // the default first
+  EXPECT_EQ(ogrid_upwind_names().front(), "koren3"); // the default first
   EXPECT_EQ(ogrid_advection_form(ogrid_form_names().front()), OGridAdvectionForm::flux);
   EXPECT_EQ(ogrid_advection_form("advective"), OGridAdvectionForm::advective);
   EXPECT_THROW(ogrid_upwind_order("upwind1"), std::invalid_argument);

@@ -354,13 +354,14 @@ TEST(OGridFlow, CoarseHeavingPitchingFoilFollowsTheReference) {
   for (const QuantityComparison& q : c.quantities) {
     print_comparison(q);
     SCOPED_TRACE(q.name);
-    // flux form: correlation 0.997-0.999, amplitudes within 3 % (the advective form, before
-    // the eleventh session: 0.93-0.98 and up to 13 %)
+    // flux form: correlation 0.994-0.999, amplitudes within 3 % with koren3 (the default) and
+    // upwind3 alike (the advective form, before the eleventh session: 0.93-0.98 and up to 13 %)
     EXPECT_GT(q.correlation, 0.99);
     EXPECT_LT(std::abs(q.amplitude_error()), 0.05);
     EXPECT_LT(q.rel_rms_diff, 0.12);
   }
-  EXPECT_LT(std::abs(c.quantities[0].mean_error()), 0.03); // C_T (-0.7 %; advective form +8 %)
+  // C_T: koren3 +0.8 %, upwind3 -0.7 %; the advective form +8 %
+  EXPECT_LT(std::abs(c.quantities[0].mean_error()), 0.03);
 }
 
 // Field snapshots of an O-grid flow: the lab-frame velocity far from the body is the free
@@ -423,9 +424,10 @@ TEST(OGridFlow, CoarseReplayOfThePassiveRunFollowsTheReference) {
   for (const QuantityComparison& q : cmp.quantities) {
     print_comparison(q);
     SCOPED_TRACE(q.name);
-    // On this coarse grid (96 round) the flux form's histories are 20 / 15 / 19 % rms from the
-    // reference's for C_T / C_L / C_M, correlation 0.97 / 0.996 / 0.988; the advective form
-    // (before the eleventh session) left C_M 46 % off. docs/validation.md has the grid study.
+    // On this coarse grid (96 round) the histories are 13 / 10 / 14 % rms from the reference's
+    // for C_T / C_L / C_M with koren3 (the default), correlation 0.986 / 0.999 / 0.995
+    // (upwind3: 20 / 15 / 19 %, 0.97 / 0.996 / 0.988); the advective form (before the eleventh
+    // session) left C_M 46 % off. docs/validation.md has the grid study.
     EXPECT_GT(q.correlation, 0.96);
     EXPECT_LT(std::abs(q.rms / q.rms_ref - 1.0), 0.2);
     EXPECT_LT(q.rel_rms_diff, 0.3);
@@ -444,14 +446,18 @@ TEST(OGridFlow, CoarseReplayOfThePassiveRunFollowsTheReference) {
 // A Lamb-Oseen vortex added to the initial flow is carried by the free stream: a vortex 1 C
 // above the foil (which hardly deflects it) travels 1 C in a time unit, keeps its height and
 // its circulation (cases/validation/vortex_foil.toml is the close pass).
-// Both forms of the advective term (advective and flux).
+// Both forms of the advective term with upwind3, and the flux form with koren3 (the default).
 TEST(OGridFlow, AddedVortexIsCarriedByTheStream) {
-  for (OGridAdvectionForm form : {OGridAdvectionForm::advective, OGridAdvectionForm::flux}) {
+  const std::pair<OGridAdvectionForm, int> schemes[] = {{OGridAdvectionForm::advective, 3},
+                                                        {OGridAdvectionForm::flux, 3},
+                                                        {OGridAdvectionForm::flux, kOGridKoren}};
+  for (const auto& [form, order] : schemes) {
     OGridSpec s = coarse_spec();
     s.around = 128;
     OGridFlowParams p;
     p.nu = 1e-4;
     p.advection_form = form;
+    p.advection_across = p.advection_along = order;
     p.dt = ogrid_stable_dt(OGrid(s), p.nu, 2.0, 0.4);
     OGridFlow f(s, p, Pose{});
     const LambOseen v{{-1.0, 1.0}, -0.5, 0.2};

@@ -289,7 +289,7 @@ TEST(WapRun, BodyFittedRunResumesByteIdentical) {
   EXPECT_EQ(m["status"], "finished");
   EXPECT_EQ(m["solver"], "ogrid");
   EXPECT_EQ(m["convection"],
-            "upwind2-across/upwind3-along flux"); // the case's scheme reaches the run
+            "upwind2-across/koren3-along flux"); // the case's scheme reaches the run
   EXPECT_EQ(m["nx"], 64);
   const auto rows = timeseries_rows(base / "whole");
   ASSERT_FALSE(rows.empty());
