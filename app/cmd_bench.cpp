@@ -28,8 +28,8 @@ struct BenchOptions {
   bool render = false;
   std::string solver = "cartesian";
   int around = 256;
-  std::string advection = "koren3";
-  std::string advection_form = "flux";
+  std::string advection = ogrid_default_upwind_name();
+  std::string advection_form = ogrid_default_form_name();
 };
 
 // The benches' motion: the foil starts from rest (1 - cos profiles): an impulsive start at

@@ -45,8 +45,10 @@ struct FlowCase {
   OGridSpec ogrid;
   // [ogrid] advection = "koren3" | "upwind3" | "upwind2" sets both directions;
   // advection_across (xi) and advection_along (eta) override one each.
-  std::string ogrid_advection_across = "koren3", ogrid_advection_along = "koren3";
-  std::string ogrid_advection_form = "flux"; // [ogrid] advection_form: flux | advective
+  // [ogrid] advection_form: flux | advective. The defaults are OGridFlowParams' (koren3, flux).
+  std::string ogrid_advection_across = ogrid_default_upwind_name(),
+              ogrid_advection_along = ogrid_default_upwind_name();
+  std::string ogrid_advection_form = ogrid_default_form_name();
   double ogrid_sample_dx = 0.01; // spacing of the field snapshots sampled from the O-grid
   // [domain]
   double x_min = -10, x_max = 20, y_min = -10, y_max = 10;

@@ -131,8 +131,9 @@ std::string ogrid_upwind_name(int order) {
 std::string ogrid_scheme_conflict(const std::string& across, const std::string& along,
                                   const std::string& form) {
   if ((across == "koren3" || along == "koren3") && form != "flux")
-    return " must be \"flux\" with koren3, the default scheme (it limits the flux form's face "
-           "values); for the advective form choose \"upwind3\" or \"upwind2\" as the advection";
+    return " must be \"flux\" with koren3 (it limits the flux form's face values); koren3 is "
+           "the default advection, so the advective form also needs the advection set to "
+           "\"upwind3\" or \"upwind2\"";
   return "";
 }
 
@@ -142,6 +143,22 @@ OGridAdvectionForm ogrid_advection_form(const std::string& name) {
   if (name == "advective")
     return OGridAdvectionForm::advective;
   throw std::invalid_argument("O-grid: unknown advection form '" + name + "' (flux, advective)");
+}
+
+std::string ogrid_form_name(OGridAdvectionForm form) {
+  return form == OGridAdvectionForm::flux ? "flux" : "advective";
+}
+
+std::string ogrid_default_upwind_name() {
+  const OGridFlowParams defaults;
+  // Both directions share one default; a reader that sets both from one key relies on it.
+  if (defaults.advection_across != defaults.advection_along)
+    throw std::logic_error("OGridFlowParams: the two directions' default schemes differ");
+  return ogrid_upwind_name(defaults.advection_across);
+}
+
+std::string ogrid_default_form_name() {
+  return ogrid_form_name(OGridFlowParams{}.advection_form);
 }
 
 std::string ogrid_advection_name(const OGridFlowParams& p) {

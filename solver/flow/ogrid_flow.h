@@ -97,6 +97,11 @@ const std::vector<std::string>& ogrid_form_names();
 int ogrid_upwind_order(const std::string& name);
 std::string ogrid_upwind_name(int order);
 OGridAdvectionForm ogrid_advection_form(const std::string& name);
+std::string ogrid_form_name(OGridAdvectionForm form);
+// The defaults of OGridFlowParams by name, for the case readers' structs: the default scheme
+// is chosen in one place (OGridFlowParams) and every reader follows it.
+std::string ogrid_default_upwind_name();
+std::string ogrid_default_form_name();
 // Why a combination of scheme names cannot run, for the readers to append to the key's
 // location ("" when it can): koren3 limits the flux form's face values, so it needs that form.
 std::string ogrid_scheme_conflict(const std::string& across, const std::string& along,

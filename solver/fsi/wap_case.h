@@ -44,8 +44,10 @@ struct WapConfig {
   // paper's 10 C x 13 C box, confines the flow.
   double far_field = 20.0;
   // The O-grid's upwinding across the wall and along it: "koren3" | "upwind3" | "upwind2".
-  std::string advection_across = "koren3", advection_along = "koren3";
-  std::string advection_form = "flux"; // flux | advective (see FlowCase)
+  // The defaults are OGridFlowParams' (koren3, flux form).
+  std::string advection_across = ogrid_default_upwind_name(),
+              advection_along = ogrid_default_upwind_name();
+  std::string advection_form = ogrid_default_form_name(); // flux | advective (see FlowCase)
   double heave_box = 0.8; // heave frame: half-height of the refined box round the pivot, C
   double re = 1e4;
   double dx = 0.0;                           // > 0 overrides the preset's spacing

@@ -1,6 +1,7 @@
 #include "case_config.h"
 #include "config_reader.h"
 #include "error.h"
+#include "ogrid_flow.h"
 #include "study.h"
 
 #include <filesystem>
@@ -269,12 +270,30 @@ TEST(ConfigReader, EveryReaderNeedsTheFluxFormForKoren3) {
 TEST(ConfigReader, OGridSchemeNamesMapOneToOne) {
   for (const std::string& name : ogrid_upwind_names())
     EXPECT_EQ(ogrid_upwind_name(ogrid_upwind_order(name)), name);
-  EXPECT_EQ(ogrid_upwind_names().front(), "koren3"); // the default first
   EXPECT_EQ(ogrid_advection_form(ogrid_form_names().front()), OGridAdvectionForm::flux);
   EXPECT_EQ(ogrid_advection_form("advective"), OGridAdvectionForm::advective);
   EXPECT_THROW(ogrid_upwind_order("upwind1"), std::invalid_argument);
   EXPECT_THROW(ogrid_upwind_name(5), std::invalid_argument);
   EXPECT_THROW(ogrid_advection_form("conservative"), std::invalid_argument);
+}
+
+// The default scheme is chosen once, in OGridFlowParams; the flow-case and WAP readers (and
+// so the study's cases) start from it, so changing it there changes every case file's default.
+TEST(ConfigReader, ReadersDefaultToTheSolversScheme) {
+  const OGridFlowParams solver;
+  const CaseConfig flow =
+      parse_case("[flow]\nsolver = 'ogrid'\n[body]\nshape = 'ellipse'\n", "x.toml");
+  ASSERT_TRUE(flow.flow.has_value());
+  EXPECT_EQ(ogrid_upwind_order(flow.flow->ogrid_advection_across), solver.advection_across);
+  EXPECT_EQ(ogrid_upwind_order(flow.flow->ogrid_advection_along), solver.advection_along);
+  EXPECT_EQ(ogrid_advection_form(flow.flow->ogrid_advection_form), solver.advection_form);
+  const CaseConfig wap = parse_case("[simulation]\nsolver = 'ogrid'\n", "x.toml");
+  ASSERT_TRUE(wap.wap.has_value());
+  EXPECT_EQ(ogrid_upwind_order(wap.wap->advection_across), solver.advection_across);
+  EXPECT_EQ(ogrid_upwind_order(wap.wap->advection_along), solver.advection_along);
+  EXPECT_EQ(ogrid_advection_form(wap.wap->advection_form), solver.advection_form);
+  EXPECT_EQ(ogrid_upwind_names().front(), ogrid_default_upwind_name()); // the default first
+  EXPECT_EQ(ogrid_form_names().front(), ogrid_default_form_name());
 }
 
 // The readings of the paper's model (issue 14) are pitch keys with the paper's values by
