@@ -86,7 +86,10 @@ double ogrid_ab2_cfl_limit(int advection_order) {
   // From a scan of the AB2 amplification factor over the symbols of the two stencils below
   // (wavenumbers 0..pi in both directions, every split of the CFL number between them).
   // The limited scheme is the third-order one where omega is smooth and first-order
-  // upwinding at extrema; the lower of the two limits (0.58, 0.5) holds for both.
+  // upwinding at extrema; the lower of the two limits (0.58, 0.5) holds for both. Being
+  // nonlinear it has no symbol; run as written here on periodic advection
+  // (scripts/koren3_ab2_limit.py) it makes no new extrema up to CFL 0.40 (1D) / 0.45 (2D),
+  // overshoots at 0.50 and blows up at 0.55: 0.5 is its limit, not only a bound.
   if (advection_order == kOGridKoren)
     return 0.5;
   return advection_order == 2 ? 0.25 : 0.58;
