@@ -218,7 +218,8 @@ int run_wap(const CaseConfig& c, const fs::path& out, const RunControl& control)
     std::ofstream(ts_path) << "t,h,hdot,hddot,theta,thetadot,CT,CL,CM,cfl,iterations\n";
     r.ts_bytes = static_cast<long long>(fs::file_size(ts_path));
   }
-  const long long fluid_steps_at_start = r.iterations; // for this session's pressure count
+  // This session's work, for the performance block: a resumed run's wall time starts anew.
+  const long long fluid_steps_at_start = r.iterations, steps_at_start = r.step;
   log << "case " << c.name << ": preset " << w.preset << ", ";
   if (body_fitted) {
     log << "body-fitted O-grid " << og->n() << " x " << og->m() + 1 << " = " << og->nodes()
@@ -460,19 +461,21 @@ int run_wap(const CaseConfig& c, const fs::path& out, const RunControl& control)
   m["warnings"] = warnings;
   m["pressure"] = {{"solver", body_fitted ? "fft-tridiagonal" : s.flow.pressure_solver},
                    {"tolerance", s.flow.pressure_tolerance}};
+  // per fluid step: a Cartesian sub-iteration repeats the step, an O-grid one only re-solves
+  // the streamfunction
+  const long long timed_steps =
+      body_fitted ? r.step - steps_at_start : r.iterations - fluid_steps_at_start;
   m["performance"] = {
       {"wall_s", wall},
+      {"timed_steps", timed_steps},
       // this session's (a resumed run counts anew), like the wall time
       {"pressure_iterations_per_fluid_step",
        r.iterations > fluid_steps_at_start
            ? double(flow.pressure_iterations()) / double(r.iterations - fluid_steps_at_start)
            : 0.0},
       {"threads", thread_count()},
-      // per fluid step: a Cartesian sub-iteration repeats the step, an O-grid one only
-      // re-solves the streamfunction
       {"ns_per_cell_step",
-       r.step > 0 ? 1e9 * wall / (double(body_fitted ? r.step : r.iterations) * flow.cells())
-                  : 0.0}};
+       timed_steps > 0 ? 1e9 * wall / (double(timed_steps) * flow.cells()) : 0.0}};
   write_file_atomic(out / "metrics.json", m.dump(2) + "\n");
   log << status << " at step " << r.step << " (" << wall << " s this session)\n";
   return status == "finished" ? 0 : 3;

@@ -291,6 +291,19 @@ TEST(WapRun, BodyFittedRunResumesByteIdentical) {
   EXPECT_EQ(m["convection"],
             "upwind2-across/koren3-along flux"); // the case's scheme reaches the run
   EXPECT_EQ(m["nx"], 64);
+  // The performance block times this session's steps: the resumed run's are those after the
+  // step it resumed at (its log says which), not all of them.
+  const auto perf = [&](const char* run) {
+    return nlohmann::json::parse(slurp(base / run / "metrics.json"))["performance"];
+  };
+  const long long whole = perf("whole")["timed_steps"], split = perf("split")["timed_steps"];
+  EXPECT_EQ(whole, m["steps"].get<long long>());
+  const std::string log = slurp(base / "split/log.txt");
+  const auto at = log.find("resumed at step ");
+  ASSERT_NE(at, std::string::npos) << log;
+  const long long resumed = std::stoll(log.substr(at + 16));
+  EXPECT_GT(resumed, 0);
+  EXPECT_EQ(split, whole - resumed);
   const auto rows = timeseries_rows(base / "whole");
   ASSERT_FALSE(rows.empty());
   for (const auto& r : rows)
