@@ -133,7 +133,8 @@ std::string ogrid_upwind_name(int order) {
 
 std::string ogrid_scheme_conflict(const std::string& across, const std::string& along,
                                   const std::string& form) {
-  if ((across == "koren3" || along == "koren3") && form != "flux")
+  const std::string koren = ogrid_upwind_name(kOGridKoren);
+  if ((across == koren || along == koren) && form != ogrid_form_name(OGridAdvectionForm::flux))
     return " must be \"flux\" with koren3 (it limits the flux form's face values); koren3 is "
            "the default advection, so the advective form also needs the advection set to "
            "\"upwind3\" or \"upwind2\"";

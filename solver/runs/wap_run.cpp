@@ -463,16 +463,14 @@ int run_wap(const CaseConfig& c, const fs::path& out, const RunControl& control)
                    {"tolerance", s.flow.pressure_tolerance}};
   // per fluid step: a Cartesian sub-iteration repeats the step, an O-grid one only re-solves
   // the streamfunction
-  const long long timed_steps =
-      body_fitted ? r.step - steps_at_start : r.iterations - fluid_steps_at_start;
+  const long long fluid_steps = r.iterations - fluid_steps_at_start;
+  const long long timed_steps = body_fitted ? r.step - steps_at_start : fluid_steps;
   m["performance"] = {
       {"wall_s", wall},
       {"timed_steps", timed_steps},
       // this session's (a resumed run counts anew), like the wall time
       {"pressure_iterations_per_fluid_step",
-       r.iterations > fluid_steps_at_start
-           ? double(flow.pressure_iterations()) / double(r.iterations - fluid_steps_at_start)
-           : 0.0},
+       fluid_steps > 0 ? double(flow.pressure_iterations()) / double(fluid_steps) : 0.0},
       {"threads", thread_count()},
       {"ns_per_cell_step",
        timed_steps > 0 ? 1e9 * wall / (double(timed_steps) * flow.cells()) : 0.0}};
