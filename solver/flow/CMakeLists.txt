@@ -34,3 +34,9 @@ if(OpenMP_CXX_FOUND)
 else() # serial build (e.g. clang without libomp): the pragmas are ignored
   target_compile_options(wap_flow PUBLIC -Wno-unknown-pragmas)
 endif()
+# The O-grid's advection loops select between two upwinded face values; GCC turns such
+# floating-point selects into branch-free code, and so vectorizes the loops (1.4x the whole
+# step, docs/performance.md), only where it may assume that no floating-point operation traps.
+# No result changes: it allows no reassociation and no contraction (runs were compared bit
+# for bit with and without it, eighteenth session).
+set_source_files_properties(ogrid_flow.cpp PROPERTIES COMPILE_OPTIONS -fno-trapping-math)

@@ -35,13 +35,16 @@ struct Upwind2 {
 // The flux form's face values between c and p1, upwinded by the sign of the flux through the
 // face: the differences of consecutive faces are the stencils above when the flux is uniform.
 struct Face3 {
+  // (both values, then a select: a branch would keep the loops from vectorizing)
   double operator()(double flux, double m1, double c, double p1, double p2) const {
-    return flux > 0 ? (-m1 + 5.0 * c + 2.0 * p1) / 6.0 : (2.0 * c + 5.0 * p1 - p2) / 6.0;
+    const double pos = (-m1 + 5.0 * c + 2.0 * p1) / 6.0, neg = (2.0 * c + 5.0 * p1 - p2) / 6.0;
+    return flux > 0 ? pos : neg;
   }
 };
 struct Face2 {
   double operator()(double flux, double m1, double c, double p1, double p2) const {
-    return flux > 0 ? 0.5 * (3.0 * c - m1) : 0.5 * (3.0 * p1 - p2);
+    const double pos = 0.5 * (3.0 * c - m1), neg = 0.5 * (3.0 * p1 - p2);
+    return flux > 0 ? pos : neg;
   }
 };
 // Face3 with Koren's limiter: the same third-order value where omega is smooth and monotone
@@ -59,11 +62,12 @@ struct FaceKoren {
     const double d_up = up - up2, d_down = down - up;
     const double half = d_up * d_down > 0.0 ? 0.5 : 0.0;
     const double a = std::abs(d_up), b = std::abs(d_down);
-    const double slope = std::min({2.0 * b, (a + 2.0 * b) / 3.0, 2.0 * a});
+    const double slope = std::min(std::min(2.0 * b, (a + 2.0 * b) / 3.0), 2.0 * a);
     return up + half * std::copysign(slope, d_up);
   }
   double operator()(double flux, double m1, double c, double p1, double p2) const {
-    return flux > 0 ? limited(m1, c, p1) : limited(p2, p1, c);
+    const double pos = limited(m1, c, p1), neg = limited(p2, p1, c);
+    return flux > 0 ? pos : neg;
   }
 };
 } // namespace
@@ -194,6 +198,7 @@ OGridFlow::OGridFlow(const OGridSpec& spec, OGridFlowParams params, const Pose& 
   r_old_.assign(nodes, 0.0);
   corner_.assign(static_cast<std::size_t>(n) * grid_.m(), 0.0);
   face_flux_.assign(static_cast<std::size_t>(n) * grid_.m(), 0.0);
+  along_flux_.assign(static_cast<std::size_t>(n) * grid_.m(), 0.0);
   outflow_.assign(n, 0);
   s1_ = grid_.xi(1) - grid_.xi(0);
   s2_ = grid_.xi(2) - grid_.xi(0);
@@ -402,6 +407,10 @@ template <class Across, class Along> double OGridFlow::flux_rhs(std::vector<doub
   const double de = grid_.d_eta(), ide2 = 1.0 / (de * de), nu = params_.nu;
   const Across across{};
   const Along along{};
+  // Every loop below runs over the interior of a line with plain neighbours (i - 1, i + 1, ...)
+  // and does the nodes whose stencil wraps round the line (i = 0, n - 1, ...) apart, so that
+  // the compiler vectorizes the interior; each value is the same expression either way, so
+  // the results are bit for bit those of one loop with wrapped indices.
 // Pass 1, per face line jf + 1/2 (between lines jf and jf + 1, jf = 0 .. M-1): psi at its
 // corners (i + 1/2, jf + 1/2) and the vorticity flux through its faces towards +j. Each
 // face is computed once, so the two cells that share it see the same flux.
@@ -411,24 +420,40 @@ template <class Across, class Along> double OGridFlow::flux_rhs(std::vector<doub
     const double* c = omega_.data() + static_cast<std::size_t>(n) * jf;
     double* corner = corner_.data() + static_cast<std::size_t>(n) * jf;
     double* flux_j = face_flux_.data() + static_cast<std::size_t>(n) * jf;
-    for (int i = 0; i < n; ++i) {
-      const int ip = i + 1 == n ? 0 : i + 1;
+    const auto corner_at = [&](int i, int ip) {
       corner[i] = 0.25 * ((q[i] + q[ip]) + (q[i + n] + q[ip + n]));
-    }
-    for (int i = 0; i < n; ++i) {
-      const double f = corner[i] - corner[i == 0 ? n - 1 : i - 1]; // volume flux
-      double value;
-      if (jf == 0) // the wall face: central where the flow leaves the wall
-        value = f > 0 ? 0.5 * (c[i] + c[i + n]) : across(f, 0.0, c[i], c[i + n], c[i + 2 * n]);
-      else if (jf == m - 1) // the far-field face: upwind from the far field
-        value = f < 0 ? c[i + n] : across(f, c[i - n], c[i], c[i + n], 0.0);
-      else
-        value = across(f, c[i - n], c[i], c[i + n], c[i + 2 * n]);
-      flux_j[i] = f * value;
-    }
+    };
+#pragma omp simd
+    for (int i = 0; i < n - 1; ++i)
+      corner_at(i, i + 1);
+    corner_at(n - 1, 0);
+    // the face line's faces, given the face value for a volume flux f at i
+    const auto faces = [&](auto value) {
+      const auto face = [&](int i, int im) {
+        const double f = corner[i] - corner[im]; // volume flux
+        flux_j[i] = f * value(f, i);
+      };
+      face(0, n - 1);
+#pragma omp simd
+      for (int i = 1; i < n; ++i)
+        face(i, i - 1);
+    };
+    if (jf == 0) // the wall face: central where the flow leaves the wall
+      faces([&](double f, int i) {
+        const double central = 0.5 * (c[i] + c[i + n]);
+        const double upwind = across(f, 0.0, c[i], c[i + n], c[i + 2 * n]);
+        return f > 0 ? central : upwind;
+      });
+    else if (jf == m - 1) // the far-field face: upwind from the far field
+      faces([&](double f, int i) {
+        const double upwind = across(f, c[i - n], c[i], c[i + n], 0.0);
+        return f < 0 ? c[i + n] : upwind;
+      });
+    else
+      faces([&](double f, int i) { return across(f, c[i - n], c[i], c[i + n], c[i + 2 * n]); });
   }
-  // Pass 2, per node: the faces along the line (each computed once, carried to the next
-  // node), the net flux out of the cell, the diffusion along.
+  // Pass 2, per node line: the faces along the line (face i + 1/2 into along_flux_[i], each
+  // computed once), the net flux out of each cell, the diffusion along.
   double cfl = 0.0;
 #pragma omp parallel for reduction(max : cfl) schedule(static)
   for (int j = 1; j < m; ++j) {
@@ -438,27 +463,36 @@ template <class Across, class Along> double OGridFlow::flux_rhs(std::vector<doub
     const double* down = up - n;
     const double* flux_up = face_flux_.data() + static_cast<std::size_t>(n) * j;
     const double* flux_down = flux_up - n;
+    double* flux_along = along_flux_.data() + static_cast<std::size_t>(n) * j;
+    double* rj = r.data() + static_cast<std::size_t>(n) * j;
+    const double* ih2j = inv_h2_.data() + static_cast<std::size_t>(n) * j;
     // face i + 1/2: the flux towards +eta times the upwinded value
-    auto face_along = [&](int im, int i, int ip, int ip2) {
+    const auto face_along = [&](int im, int i, int ip, int ip2) {
       const double g = -(up[i] - down[i]);
-      return g * along(g, w[im], w[i], w[ip], w[ip2]);
+      flux_along[i] = g * along(g, w[im], w[i], w[ip], w[ip2]);
     };
-    double left_flux = face_along(n - 2, n - 1, 0, 1);
-    for (int i = 0; i < n; ++i) {
-      const int ip = i + 1 == n ? 0 : i + 1, im = i == 0 ? n - 1 : i - 1;
-      const int ip2 = ip + 1 == n ? 0 : ip + 1;
-      const int k = i + n * j;
-      const double ih2 = inv_h2_[k];
-      const double right_flux = face_along(im, i, ip, ip2);
-      const double out = flux_up[i] - flux_down[i] + right_flux - left_flux;
-      left_flux = right_flux;
+    face_along(n - 1, 0, 1, 2);
+#pragma omp simd
+    for (int i = 1; i < n - 2; ++i)
+      face_along(i - 1, i, i + 1, i + 2);
+    face_along(n - 3, n - 2, n - 1, 0);
+    face_along(n - 2, n - 1, 0, 1);
+    // the node's right-hand side; returns its advective CFL rate
+    const auto node = [&](int im, int i, int ip) {
+      const double ih2 = ih2j[i];
+      const double out = flux_up[i] - flux_down[i] + flux_along[i] - flux_along[im];
       const double d2_eta = (w[ip] - 2.0 * w[i] + w[im]) * ide2;
-      r[k] = -out * ih2 * inv_vol + nu * ih2 * d2_eta;
+      rj[i] = -out * ih2 * inv_vol + nu * ih2 * d2_eta;
       // index speeds at the node, from the mean volume fluxes through opposite faces
       const double Uz = 0.5 * ((up[i] - up[im]) + (down[i] - down[im])) * ih2 * inv_vol;
       const double Ue = -0.5 * ((up[i] - down[i]) + (up[im] - down[im])) * ih2 * inv_vol * de;
-      cfl = std::max(cfl, std::abs(Uz) + std::abs(Ue) / de);
-    }
+      return std::abs(Uz) + std::abs(Ue) / de;
+    };
+    double line_cfl = std::max(node(n - 1, 0, 1), node(n - 2, n - 1, 0));
+#pragma omp simd reduction(max : line_cfl)
+    for (int i = 1; i < n - 1; ++i)
+      line_cfl = std::max(line_cfl, node(i - 1, i, i + 1));
+    cfl = std::max(cfl, line_cfl);
   }
   return cfl;
 }

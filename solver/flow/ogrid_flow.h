@@ -192,8 +192,9 @@ private:
   OGridPoisson::Spectrum spectrum_;
   std::vector<double> near_wall_; // lines 1 and 2 of the particular streamfunction
   // The flux form's scratch, per face line j + 1/2: psi at the corners, the vorticity fluxes
-  // across (rhs() fills them first; mutable, as they carry nothing between calls).
-  mutable std::vector<double> corner_, face_flux_;
+  // across; per node line, the fluxes along (rhs() fills them first; mutable, as they carry
+  // nothing between calls).
+  mutable std::vector<double> corner_, face_flux_, along_flux_;
   double substep_cfl_ = 0.4;  // target_cfl within 0.7 of the scheme's AB2 limit
   int level_ = 0;             // substep level of the last step (set_pose solves its wall)
   double dt_prev_ = 0.0;      // the last substep's length (variable-step AB2)
