@@ -8,6 +8,7 @@
 #include <numbers>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 
 namespace wap {
 
@@ -65,9 +66,10 @@ struct FaceKoren {
     const double slope = std::min(std::min(2.0 * b, (a + 2.0 * b) / 3.0), 2.0 * a);
     return up + half * std::copysign(slope, d_up);
   }
+  // (the upwind stencil chosen first, then limited once: half the work of limiting both)
   double operator()(double flux, double m1, double c, double p1, double p2) const {
-    const double pos = limited(m1, c, p1), neg = limited(p2, p1, c);
-    return flux > 0 ? pos : neg;
+    const bool pos = flux > 0;
+    return limited(pos ? m1 : p2, pos ? c : p1, pos ? p1 : c);
   }
 };
 } // namespace
@@ -596,18 +598,31 @@ void OGridFlow::substep(const Implicit& op, double dt) {
   // (1 - dt/2 nu/h^2 D) w^{n+1} = w^n + dt AB2 + dt/2 nu/h^2 D w^n (D the second difference
   // across), solved here with a zero wall value: the particular part. solve_wall adds the
   // wall vorticity's response w0_i G_i.
-  for (int j = 1; j < m; ++j) {
+  // (The first and last lines are told apart at compile time, so that the loop along each
+  // line has no branch and vectorizes.)
+  const auto forward = [&](int j, auto first_line, auto last_line) {
     const double lo = grid_.lower(j), di = grid_.diag(j), up = grid_.upper(j);
+#pragma omp simd
     for (int i = 0; i < n; ++i) {
       const int k = i + n * j;
       const double beta = 0.5 * dt * nu * inv_h2_[k];
       double rhs = omega_[k] + dt * (ca * r_[k] + cb * r_old_[k]) +
                    beta * (lo * omega_[k - n] + di * omega_[k] + up * omega_[k + n]);
-      if (j == m - 1)
+      if constexpr (decltype(last_line)::value)
         rhs += beta * up * far[i];
-      const double prev = j == 1 ? 0.0 : omega_p_[k - n];
+      double prev = 0.0;
+      if constexpr (!decltype(first_line)::value)
+        prev = omega_p_[k - n];
       omega_p_[k] = (rhs + beta * lo * prev) * op.tri_inv[k];
     }
+  };
+  const std::true_type yes;
+  const std::false_type no;
+  for (int j = 1; j < m; ++j) {
+    if (j == 1)
+      j == m - 1 ? forward(j, yes, yes) : forward(j, yes, no);
+    else
+      j == m - 1 ? forward(j, no, yes) : forward(j, no, no);
   }
   for (int j = m - 2; j >= 1; --j)
     for (int i = 0; i < n; ++i) {
