@@ -10,9 +10,16 @@ about the origin, C_M = [Mz - (x_p Fy - h Fx)] / q. h(t) comes from a wap motion
 (h = AMP sin(2 pi FREQ t)). A run restarted at T (scripts/openfoam_map_restart.sh) writes its
 forces into postProcessing/forces/T/; every start-time folder is read and joined in time.
 
+--pair-average first replaces the per-step coefficients by the means of consecutive steps (at
+the mean time): a run whose forces alternate from one step to the next (an odd-even mode in
+time, seen in G2 replays where its step falls to ~2.5e-4) would otherwise be aliased into
+broadband noise by the resampling onto --dt; the pair mean removes that mode exactly and
+changes a smooth history by O(dt^2).
+
 Usage:
   openfoam_reference_csv.py RUN_DIR OUT.csv (--motion TABLE | --harmonic AMP FREQ)
-                            [--pivot 0.1] [--span 0.1] [--dt 0.01] [--comment TEXT]
+                            [--pivot 0.1] [--span 0.1] [--dt 0.01] [--pair-average]
+                            [--comment TEXT]
 """
 import argparse
 import math
@@ -103,6 +110,8 @@ def main():
     ap.add_argument('--pivot', type=float, default=0.1)
     ap.add_argument('--span', type=float, default=0.1)
     ap.add_argument('--dt', type=float, default=0.01)
+    ap.add_argument('--pair-average', action='store_true',
+                    help='mean of consecutive steps first (removes a step-to-step odd-even mode)')
     ap.add_argument('--comment', default='')
     a = ap.parse_args()
 
@@ -125,9 +134,16 @@ def main():
         h = height(t)
         ts.append(t)
         cols.append((-fx / q, fy / q, (mz - (a.pivot * fy - h * fx)) / q, -fpx / q, -fvx / q))
+    if a.pair_average:
+        ts = [0.5 * (ts[i] + ts[i + 1]) for i in range(len(ts) - 1)]
+        cols = [tuple(0.5 * (x + y) for x, y in zip(cols[i], cols[i + 1]))
+                for i in range(len(cols) - 1)]
+        n = len(ts)
     with open(a.out, 'w') as out:
         out.write('# OpenFOAM forces of %s, as coefficients (scripts/openfoam_reference_csv.py), '
-                  'linearly interpolated onto %g%s\n' % (a.run, a.dt, '; ' + a.comment if a.comment else ''))
+                  '%slinearly interpolated onto %g%s\n'
+                  % (a.run, 'means of consecutive steps, ' if a.pair_average else '', a.dt,
+                     '; ' + a.comment if a.comment else ''))
         out.write('t,CT,CL,CM,CT_pressure,CT_viscous\n')
         k, t = 0, 0.0
         i = 0

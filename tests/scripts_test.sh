@@ -86,6 +86,35 @@ sys.exit(0 if ok else (print(at(0.5), at(1.1)) or 1))
 PY
 check "openfoam_reference_csv joins a restart's forces from its start time" $?
 
+# --pair-average on forces that alternate from step to step about a linear trend (Fy = 0.03 +
+# 0.01 t +- 0.005, steps 0.004 apart: an odd-even mode): the pair means are the trend exactly,
+# so CL = Fy/q = 0.6 + 0.2 t at every output time; without it the resampled CL keeps the mode.
+python3 - "$tmp/oe" <<'PY'
+import os, sys
+d = sys.argv[1] + '/postProcessing/forces/0'
+os.makedirs(d)
+with open(d + '/force.dat', 'w') as f, open(d + '/moment.dat', 'w') as m:
+    for k in range(501):
+        t = 0.004 * k
+        fy = 0.03 + 0.01 * t + (0.005 if k % 2 else -0.005)
+        f.write('%.6f (0 %.12g 0) (0 %.12g 0) (0 0 0)\n' % (t, fy, fy))
+        m.write('%.6f (0 0 0) (0 0 0) (0 0 0)\n' % t)
+with open(sys.argv[1] + '/motion.txt', 'w') as f:
+    f.write('t x y angle\n0 0 0 0\n3 0 0 0\n')
+PY
+python3 "$src/scripts/openfoam_reference_csv.py" "$tmp/oe" "$tmp/oe_pair.csv" --motion "$tmp/oe/motion.txt" --pair-average > /dev/null &&
+  python3 "$src/scripts/openfoam_reference_csv.py" "$tmp/oe" "$tmp/oe_raw.csv" --motion "$tmp/oe/motion.txt" > /dev/null
+check "openfoam_reference_csv --pair-average exit 0" $?
+python3 - "$tmp/oe_pair.csv" "$tmp/oe_raw.csv" <<'PY'
+import csv, sys
+rows = lambda p: [r for r in csv.DictReader(l for l in open(p) if not l.startswith('#'))]
+err = lambda p: max(abs(float(r['CL']) - (0.6 + 0.2 * float(r['t']))) for r in rows(p)
+                    if 0.01 <= float(r['t']) <= 1.99)
+pair, raw = err(sys.argv[1]), err(sys.argv[2])
+sys.exit(0 if pair < 1e-6 and raw > 0.05 else (print(pair, raw) or 1))
+PY
+check "openfoam_reference_csv --pair-average removes an odd-even mode exactly" $?
+
 python3 "$src/scripts/pitch_amplitude_readings.py" "$tmp/run" > "$tmp/r.csv"
 check "pitch_amplitude_readings exit 0" $?
 python3 - "$tmp/r.csv" <<'PY'
