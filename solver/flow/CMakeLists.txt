@@ -35,7 +35,7 @@ else() # serial build (e.g. clang without libomp): the pragmas are ignored
   target_compile_options(wap_flow PUBLIC -Wno-unknown-pragmas)
 endif()
 # The O-grid's advection loops select between two upwinded face values; GCC turns such
-# floating-point selects into branch-free code, and so vectorizes the loops (1.4x the whole
+# floating-point selects into branch-free code, and so vectorizes the loops (1.3-1.4x a koren3
 # step, docs/performance.md), only where it may assume that no floating-point operation traps.
 # No result changes: it allows no reassociation and no contraction (runs were compared bit
 # for bit with and without it, eighteenth session).
