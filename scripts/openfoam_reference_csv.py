@@ -16,6 +16,14 @@ time, seen in G2 replays where its step falls to ~2.5e-4) would otherwise be ali
 broadband noise by the resampling onto --dt; the pair mean removes that mode exactly and
 changes a smooth history by O(dt^2).
 
+Every run is checked for that mode before it is resampled: the step-to-step zigzag of C_L
+(C_L at a step less the mean of its two neighbours), as rms over each unit of time, against the
+rms of C_L about its mean. A smooth history gives well under 1 % (G1 replays 0.2 %); the mode
+gives 10-20 %. Above 2 % the script names the window and warns, unless --pair-average is given.
+The mode's cause, measured (docs/validation.md, nineteenth session): PISO with two pressure
+correctors on G2; with `nCorrectors 3` in system/fvSolution it decays within ~50 steps and the
+Courant-limited step is three times longer, so a new G2 run should use three.
+
 Usage:
   openfoam_reference_csv.py RUN_DIR OUT.csv (--motion TABLE | --harmonic AMP FREQ)
                             [--pivot 0.1] [--span 0.1] [--dt 0.01] [--pair-average]
@@ -100,6 +108,30 @@ def interp(x, xs, ys):
     return ys[lo] + f * (ys[hi] - ys[lo])
 
 
+def zigzag_check(ts, cl, limit=0.02):
+    """The largest one-unit window's rms of C_L's step-to-step zigzag, as a fraction of the
+    rms of C_L about its mean; with the window's start. The first unit is left out: a start
+    from rest or from mapped fields zigzags while it settles."""
+    n = len(cl)
+    if n < 3:
+        return 0.0, ts[0] if ts else 0.0
+    mean = sum(cl) / n
+    spread = math.sqrt(sum((c - mean) ** 2 for c in cl) / n) or 1.0
+    windows = {}
+    for i in range(1, n - 1):
+        if ts[i] < ts[0] + 1.0:
+            continue
+        z = cl[i] - 0.5 * (cl[i - 1] + cl[i + 1])
+        key = math.floor(ts[i])
+        s, k = windows.get(key, (0.0, 0))
+        windows[key] = (s + z * z, k + 1)
+    worst, start = 0.0, ts[0]
+    for key, (s, k) in sorted(windows.items()):
+        if k >= 10 and math.sqrt(s / k) / spread > worst:
+            worst, start = math.sqrt(s / k) / spread, float(key)
+    return worst, start
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split('\n')[0])
     ap.add_argument('run')
@@ -134,6 +166,16 @@ def main():
         h = height(t)
         ts.append(t)
         cols.append((-fx / q, fy / q, (mz - (a.pivot * fy - h * fx)) / q, -fpx / q, -fvx / q))
+    worst, start = zigzag_check(ts, [c[1] for c in cols])
+    where = 'largest on [%g, %g]' % (start, start + 1)
+    if worst > 0.02 and not a.pair_average:
+        print('openfoam_reference_csv.py: warning: %s carries an odd-even mode in time: C_L zigzags '
+              'from step to step by %.1f %% of its rms (%s); resample with --pair-average, or '
+              'rerun with nCorrectors 3' % (a.run, 100 * worst, where), file=sys.stderr)
+    else:
+        print('openfoam_reference_csv.py: step-to-step zigzag of C_L: %.2f %% of its rms (%s)%s'
+              % (100 * worst, where, '; removed by --pair-average' if worst > 0.02 else ''),
+              file=sys.stderr)
     if a.pair_average:
         ts = [0.5 * (ts[i] + ts[i + 1]) for i in range(len(ts) - 1)]
         cols = [tuple(0.5 * (x + y) for x, y in zip(cols[i], cols[i + 1]))

@@ -102,9 +102,15 @@ with open(d + '/force.dat', 'w') as f, open(d + '/moment.dat', 'w') as m:
 with open(sys.argv[1] + '/motion.txt', 'w') as f:
     f.write('t x y angle\n0 0 0 0\n3 0 0 0\n')
 PY
-python3 "$src/scripts/openfoam_reference_csv.py" "$tmp/oe" "$tmp/oe_pair.csv" --motion "$tmp/oe/motion.txt" --pair-average > /dev/null &&
-  python3 "$src/scripts/openfoam_reference_csv.py" "$tmp/oe" "$tmp/oe_raw.csv" --motion "$tmp/oe/motion.txt" > /dev/null
+python3 "$src/scripts/openfoam_reference_csv.py" "$tmp/oe" "$tmp/oe_pair.csv" --motion "$tmp/oe/motion.txt" --pair-average 2> "$tmp/oe_pair.err" > /dev/null &&
+  python3 "$src/scripts/openfoam_reference_csv.py" "$tmp/oe" "$tmp/oe_raw.csv" --motion "$tmp/oe/motion.txt" 2> "$tmp/oe_raw.err" > /dev/null
 check "openfoam_reference_csv --pair-average exit 0" $?
+# the zigzag check: the raw resampling of the alternating forces warns, the pair-averaged one
+# does not, and neither does the smooth restart history above
+grep -q "warning: .* odd-even mode" "$tmp/oe_raw.err" && ! grep -q warning "$tmp/oe_pair.err" &&
+  python3 "$src/scripts/openfoam_reference_csv.py" "$tmp/of" "$tmp/of2.csv" --motion "$tmp/of/motion.txt" 2>&1 >/dev/null | grep -q "zigzag of C_L" &&
+  ! python3 "$src/scripts/openfoam_reference_csv.py" "$tmp/of" "$tmp/of2.csv" --motion "$tmp/of/motion.txt" 2>&1 >/dev/null | grep -q warning
+check "openfoam_reference_csv warns of an odd-even mode only where the forces zigzag" $?
 python3 - "$tmp/oe_pair.csv" "$tmp/oe_raw.csv" <<'PY'
 import csv, sys
 rows = lambda p: [r for r in csv.DictReader(l for l in open(p) if not l.startswith('#'))]
