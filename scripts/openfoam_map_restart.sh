@@ -16,6 +16,9 @@
 # with its own deltaT; its forces go to postProcessing/forces/T/, which
 # scripts/openfoam_reference_csv.py joins with any earlier start. The first ~0.1 time units
 # carry the coarse run's boundary layer and should be left out of comparisons.
+# For a G2 (288 x 119) target set `nCorrectors 3` in its system/fvSolution first: with the
+# generator's two PISO correctors G2 develops a step-to-step odd-even mode that holds its step at
+# ~2.5e-4; with three it is clean and three times cheaper (docs/validation.md, nineteenth session).
 set -euo pipefail
 if [ $# -ne 3 ]; then
   sed -n '2,9p' "$0" >&2
