@@ -18,7 +18,7 @@ changes a smooth history by O(dt^2).
 
 Every run is checked for that mode before it is resampled: the step-to-step zigzag of C_L
 (C_L at a step less the mean of its two neighbours), as rms over each unit of time, against the
-rms of C_L about its mean. A smooth history gives well under 1 % (G1 replays 0.2 %); the mode
+rms of C_L about its mean. A smooth history gives well under 1 % (G1 replays 0.7 %); the mode
 gives 10-20 %. Above 2 % the script names the window and warns, unless --pair-average is given.
 The mode's cause, measured (docs/validation.md, nineteenth session): PISO with two pressure
 correctors on G2; with `nCorrectors 3` in system/fvSolution it decays within ~50 steps and the
@@ -108,7 +108,11 @@ def interp(x, xs, ys):
     return ys[lo] + f * (ys[hi] - ys[lo])
 
 
-def zigzag_check(ts, cl, limit=0.02):
+# a larger step-to-step zigzag of C_L, as a share of its rms, is taken for the odd-even mode
+ZIGZAG_LIMIT = 0.02
+
+
+def zigzag_check(ts, cl):
     """The largest one-unit window's rms of C_L's step-to-step zigzag, as a fraction of the
     rms of C_L about its mean; with the window's start. The first unit is left out: a start
     from rest or from mapped fields zigzags while it settles."""
@@ -127,8 +131,9 @@ def zigzag_check(ts, cl, limit=0.02):
         windows[key] = (s + z * z, k + 1)
     worst, start = 0.0, ts[0]
     for key, (s, k) in sorted(windows.items()):
-        if k >= 10 and math.sqrt(s / k) / spread > worst:
-            worst, start = math.sqrt(s / k) / spread, float(key)
+        share = math.sqrt(s / k) / spread
+        if k >= 10 and share > worst:
+            worst, start = share, float(key)
     return worst, start
 
 
@@ -168,13 +173,13 @@ def main():
         cols.append((-fx / q, fy / q, (mz - (a.pivot * fy - h * fx)) / q, -fpx / q, -fvx / q))
     worst, start = zigzag_check(ts, [c[1] for c in cols])
     where = 'largest on [%g, %g]' % (start, start + 1)
-    if worst > 0.02 and not a.pair_average:
+    if worst > ZIGZAG_LIMIT and not a.pair_average:
         print('openfoam_reference_csv.py: warning: %s carries an odd-even mode in time: C_L zigzags '
               'from step to step by %.1f %% of its rms (%s); resample with --pair-average, or '
               'rerun with nCorrectors 3' % (a.run, 100 * worst, where), file=sys.stderr)
     else:
         print('openfoam_reference_csv.py: step-to-step zigzag of C_L: %.2f %% of its rms (%s)%s'
-              % (100 * worst, where, '; removed by --pair-average' if worst > 0.02 else ''),
+              % (100 * worst, where, '; removed by --pair-average' if worst > ZIGZAG_LIMIT else ''),
               file=sys.stderr)
     if a.pair_average:
         ts = [0.5 * (ts[i] + ts[i + 1]) for i in range(len(ts) - 1)]

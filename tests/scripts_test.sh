@@ -107,9 +107,9 @@ python3 "$src/scripts/openfoam_reference_csv.py" "$tmp/oe" "$tmp/oe_pair.csv" --
 check "openfoam_reference_csv --pair-average exit 0" $?
 # the zigzag check: the raw resampling of the alternating forces warns, the pair-averaged one
 # does not, and neither does the smooth restart history above
+python3 "$src/scripts/openfoam_reference_csv.py" "$tmp/of" "$tmp/of2.csv" --motion "$tmp/of/motion.txt" 2> "$tmp/of2.err" > /dev/null
 grep -q "warning: .* odd-even mode" "$tmp/oe_raw.err" && ! grep -q warning "$tmp/oe_pair.err" &&
-  python3 "$src/scripts/openfoam_reference_csv.py" "$tmp/of" "$tmp/of2.csv" --motion "$tmp/of/motion.txt" 2>&1 >/dev/null | grep -q "zigzag of C_L" &&
-  ! python3 "$src/scripts/openfoam_reference_csv.py" "$tmp/of" "$tmp/of2.csv" --motion "$tmp/of/motion.txt" 2>&1 >/dev/null | grep -q warning
+  grep -q "zigzag of C_L" "$tmp/of2.err" && ! grep -q warning "$tmp/of2.err"
 check "openfoam_reference_csv warns of an odd-even mode only where the forces zigzag" $?
 python3 - "$tmp/oe_pair.csv" "$tmp/oe_raw.csv" <<'PY'
 import csv, sys
