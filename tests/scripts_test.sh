@@ -135,4 +135,36 @@ check "pitch amplitude of 0.3 sin: 0.3 by the paper's, the oscillations' and the
 
 python3 "$src/scripts/pitch_amplitude_readings.py" "$tmp/nothing" > /dev/null 2>&1
 [ $? -ne 0 ]; check "pitch_amplitude_readings: a missing run is an error" $?
+
+# plot_histories.py: a reference CSV with C_M = sin t and a run with C_D = -0.5 (C_T = 0.5); the
+# printed window statistics are checked (rms of sin over two whole periods, 2001 samples:
+# 0.7069). The figure needs numpy and matplotlib, which the set-up does not install; bad input
+# is an error without them.
+python3 "$src/scripts/plot_histories.py" "$tmp/p.png" --series "a=$tmp/run" --window 3:2 \
+  > /dev/null 2>&1
+[ $? -ne 0 ]; check "plot_histories: a window with A >= B is an error" $?
+if python3 -c "import numpy, matplotlib" 2> /dev/null; then
+  python3 - "$tmp" <<'PY'
+import math, os, sys
+d = sys.argv[1]
+with open(d + '/sine.csv', 'w') as f:
+    f.write('# a comment\nt,CT,CL,CM\n')
+    for i in range(2001):
+        t = 4 * math.pi * i / 2000
+        f.write('%.9f,0.1,0,%.9f\n' % (t, math.sin(t)))
+os.makedirs(d + '/prun', exist_ok=True)
+with open(d + '/prun/timeseries.csv', 'w') as f:
+    f.write('t,CD,CL,CM\n')
+    for i in range(101):
+        f.write('%.4f,-0.5,0,0.25\n' % (0.1 * i))
+PY
+  python3 "$src/scripts/plot_histories.py" "$tmp/p.png" --series "ref=$tmp/sine.csv" \
+    --series "run=$tmp/prun@2" --window 0:12.566370614 --quantity CM --quantity CT > "$tmp/p.txt"
+  check "plot_histories exit 0" $?
+  grep -q "ref: CM mean -\?0.0000 rms 0.70[67][0-9]*, CT mean 0.1000" "$tmp/p.txt" \
+    && grep -q "run: CM mean 0.2500 rms 0.2500, CT mean 0.5000" "$tmp/p.txt" && [ -s "$tmp/p.png" ]
+  check "plot_histories: window statistics of sin t and of a run's C_T = -C_D, and a figure" $?
+else
+  echo "skip plot_histories figure (no numpy/matplotlib)"
+fi
 exit $fail
