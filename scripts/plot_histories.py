@@ -50,7 +50,7 @@ def load(path):
 def parse_series(text):
     if '=' not in text:
         sys.exit('plot_histories.py: --series wants LABEL=PATH[@T0], got "%s"' % text)
-    label, path = text.split('=', 1)
+    label, path = text.rsplit('=', 1)  # a label may hold '=' ("t = 10"), a path rarely
     t0 = None
     if '@' in path:
         path, t0s = path.rsplit('@', 1)
