@@ -61,6 +61,12 @@ def parse_series(text):
     return label, path, t0
 
 
+def in_window(t, lo, hi, t0):
+    """The samples of [lo, hi], less those before the series' own start t0 (None: none cut)."""
+    m = (t >= lo) & (t <= hi)
+    return m if t0 is None else m & (t >= t0)
+
+
 def parse_window(text):
     try:
         a, b = (float(x) for x in text.split(':'))
@@ -99,9 +105,7 @@ def main():
     import numpy as np
     for (lo, hi) in windows:
         for label, cols, t0 in series:
-            m = (cols['t'] >= lo) & (cols['t'] <= hi)
-            if t0 is not None:
-                m &= cols['t'] >= t0
+            m = in_window(cols['t'], lo, hi, t0)
             if not m.any():
                 continue
             stats = ', '.join('%s mean %.4f rms %.4f' % (q, cols[q][m].mean(),
@@ -120,9 +124,7 @@ def main():
             ax = axs[k][0]
             k += 1
             for i, (label, cols, t0) in enumerate(series):
-                m = (cols['t'] >= lo) & (cols['t'] <= hi)
-                if t0 is not None:
-                    m &= cols['t'] >= t0
+                m = in_window(cols['t'], lo, hi, t0)
                 if m.any():
                     ax.plot(cols['t'][m], cols[q][m], color='k' if i == 0 else 'C%d' % (i - 1),
                             lw=1.1 if i == 0 else 0.9, label=label)
