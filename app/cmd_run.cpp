@@ -1,5 +1,6 @@
 // wap run CASE --out DIR: one simulation into a run directory (see solver/runs/run.h and
-// solver/runs/wap_run.h). `wap run --resume DIR` continues a WAP run from its checkpoint.
+// solver/runs/wap_run.h). `wap run --resume DIR` continues a run (WAP or prescribed) from its
+// checkpoint.
 #include "case_config.h"
 #include "cli_util.h"
 #include "commands.h"
@@ -52,10 +53,9 @@ Action add_run(CLI::App& app) {
   auto* case_opt = cmd->add_option("CASE", o->case_file, "Case file (TOML, see docs/cases.md)")
                        ->check(CLI::ExistingFile);
   cmd->add_option("--out", o->out, "Run directory (default: runs/<case name>)");
-  auto* resume_opt =
-      cmd->add_option("--resume", o->resume,
-                      "Continue the WAP run in this run directory from its checkpoint")
-          ->check(CLI::ExistingDirectory);
+  auto* resume_opt = cmd->add_option("--resume", o->resume,
+                                     "Continue the run in this run directory from its checkpoint")
+                         ->check(CLI::ExistingDirectory);
   resume_opt->excludes(case_opt);
   cmd->add_option("--threads", o->threads, "OpenMP threads (0: all cores)")
       ->check(CLI::Range(0, 1024))
@@ -91,9 +91,9 @@ Action add_run(CLI::App& app) {
       return true;
     };
     int rc = 0;
+    std::signal(SIGINT, on_stop_signal);
+    std::signal(SIGTERM, on_stop_signal);
     if (c.wap) {
-      std::signal(SIGINT, on_stop_signal);
-      std::signal(SIGTERM, on_stop_signal);
       RunControl ctl;
       ctl.resume = resume;
       ctl.stop_requested = [] { return g_stop_signal != 0; };
@@ -144,17 +144,25 @@ Action add_run(CLI::App& app) {
         return 130;
       }
     } else {
-      if (resume)
-        throw InputError("--resume: only WAP runs ([pitch] cases) keep checkpoints");
-      rc = run_prescribed(c, out, [&](const RunProgress& p) {
+      PrescribedControl ctl;
+      ctl.resume = resume;
+      ctl.stop_requested = [] { return g_stop_signal != 0; };
+      ctl.progress = [&](const RunProgress& p) {
         if (!should_print(p.step, p.total_steps))
           return;
-        const double eta = p.step > 0 ? p.wall * (p.total_steps - p.step) / p.step : 0.0;
+        const long long done = p.step - p.start_step; // this session's steps, timed by p.wall
+        const double eta = done > 0 ? p.wall * (p.total_steps - p.step) / done : 0.0;
         std::fprintf(stderr, "\r  step %lld/%lld  t = %.3f/%.3f  CD = %+.4f  CL = %+.4f  ETA %s   ",
                      p.step, p.total_steps, p.t, p.t_end, p.cd, p.cl, eta_text(eta).c_str());
-      });
+      };
+      rc = run_prescribed(c, out, ctl);
       if (tty)
         std::fprintf(stderr, "\n");
+      if (rc == 4) {
+        std::cerr << "wap: stopped by signal " << g_stop_signal << "; checkpoint written. "
+                  << "Continue with: wap run --resume " << out << "\n";
+        return 130;
+      }
     }
     // A run with fields gets its ParaView view (paraview --script=RUN/view.py).
     if (std::filesystem::exists(std::filesystem::path(out) / "fields.pvd"))

@@ -22,6 +22,7 @@ set(WAP_TEST_SOURCES
   fsi/test_pitch.cpp
   runs/test_wap_run.cpp
   runs/test_run_frames.cpp
+  runs/test_run_resume.cpp
   runs/test_metrics.cpp
   runs/test_history_compare.cpp
   render/test_render.cpp

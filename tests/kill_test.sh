@@ -62,7 +62,12 @@ done
 
 "$WAP" run "$tmp/case.toml" --out "$tmp/term" --threads 1 > "$tmp/term.out" 2> "$tmp/term.err" &
 pid=$!
-sleep 1
+# Signal it once it is stepping (its handler is installed before the first row): a fixed delay
+# let a loaded machine deliver SIGTERM while the process was still starting.
+for _ in $(seq 300); do
+  [ "$(wc -l < "$tmp/term/timeseries.csv" 2> /dev/null || echo 0)" -ge 3 ] && break
+  sleep 0.1
+done
 kill -TERM "$pid"
 wait "$pid"
 rc=$?
@@ -73,6 +78,55 @@ else
   "$WAP" run --resume "$tmp/term" --threads 1 > /dev/null 2>&1
   same "$tmp/ref" "$tmp/term"; check "SIGTERM then --resume: identical outputs" $?
 fi
+
+# A prescribed-motion run (the body-fitted solver) keeps checkpoints too: SIGKILL, --resume.
+cat > "$tmp/prescribed.toml" <<'TOML'
+name = "kill_prescribed"
+[flow]
+re = 1000
+solver = "ogrid"
+[body]
+shape = "ellipse"
+thickness = 0.12
+pivot = 0.25
+[ogrid]
+around = 64
+wall_spacing = 4e-3
+growth = 1.08
+far_field = 10.0
+[motion]
+kind = "harmonic"
+y_amp = 0.3
+y_freq = 0.5
+angle_amp = 0.2
+angle_freq = 0.5
+[time]
+t_end = 2.0
+cfl = 0.4
+u_max = 2.5
+[output]
+every = 3
+average_from = 0.3
+checkpoint_every = 70
+fields_every = 0.2
+TOML
+"$WAP" run "$tmp/prescribed.toml" --out "$tmp/pref" --threads 1 > /dev/null 2>&1
+check "prescribed: reference run" $?
+for trial in 1 2; do
+  d="$tmp/p$trial"
+  kills=0
+  "$WAP" run "$tmp/prescribed.toml" --out "$d" --threads 1 > /dev/null 2>&1 &
+  pid=$!
+  sleep "0.$((RANDOM % 9 + 1))"
+  if kill -9 "$pid" 2>/dev/null; then kills=$((kills + 1)); fi
+  wait "$pid" 2>/dev/null
+  if [ -f "$d/checkpoint/state.bin" ]; then
+    "$WAP" run --resume "$d" --threads 1 > /dev/null 2>&1
+  else
+    "$WAP" run "$tmp/prescribed.toml" --out "$d" --threads 1 > /dev/null 2>&1
+  fi
+  same "$tmp/pref" "$d"; check "prescribed trial $trial: $kills SIGKILL, then --resume: identical outputs" $?
+done
 
 "$WAP" run "$tmp/case.toml" --out /proc/wap-cannot-write > /dev/null 2> "$tmp/err"
 rc=$?

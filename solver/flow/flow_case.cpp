@@ -181,6 +181,8 @@ FlowCase read_flow_case(TableReader& root) {
   {
     TableReader o = root.section("output");
     c.every = static_cast<int>(o.integer("every", c.every, 1, 1000000));
+    c.checkpoint_every =
+        static_cast<int>(o.integer("checkpoint_every", c.checkpoint_every, 1, 100000000));
     c.reference_length = o.number("reference_length", c.reference_length, pos);
     c.reference_velocity = o.number("reference_velocity", c.reference_velocity, {0.0, 1e6});
     c.average_from = o.number("average_from", c.average_from, {0.0, 1e7});
@@ -295,6 +297,7 @@ void write_flow_case(const FlowCase& c, toml::table& root) {
                                             {"t_end", c.t_end},
                                             {"max_cfl", c.max_cfl}});
   root.insert_or_assign("output", toml::table{{"every", c.every},
+                                              {"checkpoint_every", c.checkpoint_every},
                                               {"reference_length", c.reference_length},
                                               {"reference_velocity", c.reference_velocity},
                                               {"average_from", c.average_from},

@@ -77,6 +77,7 @@ struct FlowCase {
   double max_cfl = 1.5;
   // [output]
   int every = 1;
+  int checkpoint_every = 2000; // steps between RUN/checkpoint/state.bin (wap run --resume)
   double reference_length = 1.0, reference_velocity = 0.0; // 0: |free stream| (or 1)
   double average_from = 0.0;                               // metrics.json averages over t >= this
   // Field files (fields/*.vtr, body/*.vtp, as WAP runs write them): simulated time between

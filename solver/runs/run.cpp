@@ -1,6 +1,7 @@
 #include "run.h"
 
 #include "atomic_file.h"
+#include "checkpoint.h"
 #include "control_volume.h"
 #include "error.h"
 #include "field_output.h"
@@ -34,10 +35,71 @@ double shedding_frequency(const std::vector<double>& t, const std::vector<double
       up.push_back(t[k - 1] + (mid - y[k - 1]) / (y[k] - y[k - 1]) * (t[k] - t[k - 1]));
   return up.size() > 2 ? static_cast<double>(up.size() - 1) / (up.back() - up.front()) : 0.0;
 }
+
+constexpr CheckpointTag kTag = {'W', 'A', 'P', 'C', 'K', 'P', 'F', '1'};
+
+// Everything besides the flow's state that a resumed run needs to continue bit for bit.
+struct PrescribedState {
+  long long step = 0;
+  long long ts_bytes = 0; // length of timeseries.csv at the checkpoint
+  double max_cfl = 0.0;
+  long long field_index = 0; // field outputs written so far
+  Vec2 m_box[3];             // the control volume's momentum at the last three steps
+  std::vector<double> head() const {
+    return {static_cast<double>(step),
+            static_cast<double>(ts_bytes),
+            max_cfl,
+            static_cast<double>(field_index),
+            m_box[0].x,
+            m_box[0].y,
+            m_box[1].x,
+            m_box[1].y,
+            m_box[2].x,
+            m_box[2].y};
+  }
+  static PrescribedState from(const std::vector<double>& h) {
+    PrescribedState r;
+    r.step = static_cast<long long>(h.at(0));
+    r.ts_bytes = static_cast<long long>(h.at(1));
+    r.max_cfl = h.at(2);
+    r.field_index = static_cast<long long>(h.at(3));
+    for (int k = 0; k < 3; ++k)
+      r.m_box[k] = {h.at(4 + 2 * k), h.at(5 + 2 * k)};
+    return r;
+  }
+};
+constexpr std::size_t kHeadSize = 10;
+
+// The columns the metrics average, from the written timeseries.csv, so that a resumed run's
+// metrics are those of an uninterrupted one: t, CD, CL and, with a control volume, CD_cv, CL_cv.
+struct Averaged {
+  std::vector<double> t, cd, cl, cd_cv, cl_cv;
+};
+Averaged read_averaged(const std::filesystem::path& file, double from, bool cv) {
+  Averaged a;
+  std::ifstream in(file);
+  std::string line;
+  std::getline(in, line);
+  while (std::getline(in, line)) {
+    std::istringstream row(line);
+    std::string cell;
+    std::vector<double> v;
+    while (std::getline(row, cell, ','))
+      v.push_back(std::stod(cell));
+    if (v.size() < (cv ? 15u : 13u) || v[0] < from)
+      continue;
+    a.t.push_back(v[0]);
+    a.cd.push_back(v[7]);
+    a.cl.push_back(v[8]);
+    a.cd_cv.push_back(cv ? v[13] : 0.0);
+    a.cl_cv.push_back(cv ? v[14] : 0.0);
+  }
+  return a;
+}
 } // namespace
 
 int run_prescribed(const CaseConfig& c, const std::filesystem::path& out,
-                   const std::function<void(const RunProgress&)>& progress) {
+                   const PrescribedControl& control) {
   namespace fs = std::filesystem;
   if (!c.flow)
     throw InputError(
@@ -45,16 +107,28 @@ int run_prescribed(const CaseConfig& c, const std::filesystem::path& out,
         "' has no flow tables ([flow], [domain], [grid], [body], ...): nothing to run");
   const FlowCase& fc = *c.flow;
   std::error_code ec;
-  fs::create_directories(out, ec);
-  if (ec)
-    throw std::runtime_error("cannot create the run directory " + out.string() + ": " +
-                             ec.message());
-  fs::remove(out / "metrics.json", ec);
-  {
-    std::ostringstream s;
-    s << "# resolved by wap: every default written out\n" << to_toml(c) << "\n";
-    write_file_atomic(out / "case.toml", s.str());
+  std::ostringstream resolved;
+  resolved << "# resolved by wap: every default written out\n" << to_toml(c) << "\n";
+  const fs::path ts_path = out / "timeseries.csv", ck_dir = out / "checkpoint";
+  if (control.resume) {
+    std::ifstream in(out / "case.toml", std::ios::binary);
+    std::ostringstream was;
+    was << in.rdbuf();
+    if (!in || was.str() != resolved.str())
+      throw InputError("cannot resume " + out.string() +
+                       ": its case.toml differs from this case (or is missing)");
+  } else {
+    fs::create_directories(out, ec);
+    if (ec)
+      throw std::runtime_error("cannot create the run directory " + out.string() + ": " +
+                               ec.message());
+    fs::remove_all(ck_dir, ec);
+    write_file_atomic(out / "case.toml", resolved.str());
   }
+  fs::remove(out / "metrics.json", ec); // until this run finishes, it does not look finished
+  // A kill between writing and renaming an output leaves its temporary file behind.
+  for (const fs::path& d : {out, out / "fields", out / "body", ck_dir})
+    remove_stale_temporaries(d);
   const bool body_fitted = fc.solver == "ogrid";
   const Grid grid = body_fitted ? Grid{} : make_grid(fc);
   if (!body_fitted)
@@ -109,7 +183,7 @@ int run_prescribed(const CaseConfig& c, const std::filesystem::path& out,
                            ? fc.reference_velocity
                            : (std::hypot(U.x, U.y) > 0 ? std::hypot(U.x, U.y) : 1.0);
   const double q = 0.5 * U_ref * U_ref * fc.reference_length;
-  std::ofstream log(out / "log.txt");
+  std::ofstream log(out / "log.txt", control.resume ? std::ios::app : std::ios::trunc);
   log << "case " << c.name << ": ";
   if (body_fitted)
     log << "body-fitted O-grid " << og->n() << " x " << og->m() + 1 << " = " << og->nodes()
@@ -118,7 +192,8 @@ int run_prescribed(const CaseConfig& c, const std::filesystem::path& out,
     log << "grid " << grid.nx() << " x " << grid.ny() << " = " << grid.cells() << " cells, dx_min "
         << std::min(grid.x.min_width(), grid.y.min_width()) << ", convection " << fc.convection
         << ", " << fc.frame << " frame";
-  log << ", dt " << params.dt << ", nu " << params.nu << ", " << thread_count() << " thread(s)\n";
+  log << ", dt " << params.dt << ", nu " << params.nu << ", " << thread_count() << " thread(s)"
+      << std::endl; // a long run's log says what it runs while it runs
   const auto t_start = std::chrono::steady_clock::now();
   const std::unique_ptr<FoilFlow> flow =
       body_fitted ? make_ogrid_flow(ospec, op, prescribed_pose(fc, 0.0), fc.ogrid_sample_dx)
@@ -146,30 +221,46 @@ int run_prescribed(const CaseConfig& c, const std::filesystem::path& out,
   if (cartesian)
     log << "pressure solver (" << fc.pressure_solver << ") set up in "
         << cartesian->poisson_factor_seconds() << " s\n";
-  std::ofstream ts(out / "timeseries.csv");
+  PrescribedState r;
+  std::vector<double> scratch; // the flow's state, reused by every checkpoint
+  auto write_checkpoint = [&](std::ofstream& ts) {
+    ts.flush();
+    r.ts_bytes = static_cast<long long>(fs::file_size(ts_path));
+    write_checkpoint_file(ck_dir / "state.bin", kTag, r.head(), solver, scratch);
+  };
+  if (control.resume) {
+    r = PrescribedState::from(read_checkpoint_file(ck_dir / "state.bin", kTag, kHeadSize, solver));
+    if (!fs::exists(ts_path) || fs::file_size(ts_path) < static_cast<std::uintmax_t>(r.ts_bytes))
+      throw InputError("cannot resume " + out.string() + ": " + ts_path.string() +
+                       " is shorter than at the checkpoint");
+    fs::resize_file(ts_path, static_cast<std::uintmax_t>(r.ts_bytes));
+    log << "resumed at step " << r.step << std::endl;
+  } else {
+    // CD_viscous, CL_viscous: the shear stress's part of CD and CL (the rest is pressure).
+    std::ofstream(ts_path) << "t,x,y,angle,vx,vy,omega,CD,CL,CM,cfl,CD_viscous,CL_viscous"
+                           << (cv ? ",CD_cv,CL_cv" : "") << "\n";
+    // The box's momentum at the last three steps, for a second-order dM/dt.
+    if (cv)
+      r.m_box[0] = r.m_box[1] = r.m_box[2] = cv->momentum(*cartesian);
+  }
+  const long long steps_at_start = r.step; // this session's work, for the timings
+  std::ofstream ts(ts_path, std::ios::app);
   ts.precision(12);
-  // CD_viscous, CL_viscous: the shear stress's part of CD and CL (the rest is pressure).
-  ts << "t,x,y,angle,vx,vy,omega,CD,CL,CM,cfl,CD_viscous,CL_viscous" << (cv ? ",CD_cv,CL_cv" : "")
-     << "\n";
   const long long total = static_cast<long long>(std::ceil(fc.t_end / params.dt - 1e-9));
-  std::vector<double> tt, cd, cl, cd_cv, cl_cv;
-  // The box's momentum at the last three steps, for a second-order dM/dt.
-  Vec2 m_box[3];
-  if (cv)
-    m_box[0] = m_box[1] = m_box[2] = cv->momentum(*cartesian);
-  double max_cfl = 0.0;
   std::string status = "finished", message;
   RunProgress pr;
   pr.total_steps = total;
   pr.t_end = fc.t_end;
+  pr.start_step = steps_at_start;
   // Field files at constant simulated-time spacing from t = 0, as WAP runs write them.
   const CropBox crop{fc.fields_x_min, fc.fields_x_max, fc.fields_y_min, fc.fields_y_max};
-  FieldSeries series(out, 0);
-  int field_index = 0;
-  for (const fs::path& d : {out / "fields", out / "body"})
-    fs::remove_all(d, ec); // a rerun into the same directory starts its series afresh
-  fs::remove(out / "fields.pvd", ec);
-  fs::remove(out / "body.pvd", ec);
+  if (!control.resume) {
+    for (const fs::path& d : {out / "fields", out / "body"})
+      fs::remove_all(d, ec); // a rerun into the same directory starts its series afresh
+    fs::remove(out / "fields.pvd", ec);
+    fs::remove(out / "body.pvd", ec);
+  }
+  FieldSeries series(out, control.resume ? static_cast<std::size_t>(r.field_index) : 0);
   // The physical force and moment (about the pivot) for the body at lab pose `pose`.
   auto body_forces = [&](const Pose& pose) {
     const Pose g = grid_pose(pose);
@@ -193,24 +284,36 @@ int run_prescribed(const CaseConfig& c, const std::filesystem::path& out,
     snap.h = pose.position.y;
     snap.theta = pose.angle;
     snap.CT = -snap.CD;
-    series.add(field_index++, snap);
+    series.add(static_cast<int>(r.field_index++), snap);
   };
   try {
-    if (fc.fields_every > 0)
+    if (fc.fields_every > 0 && !control.resume)
       output_fields(prescribed_pose(fc, 0.0));
-    for (long long n = 0; n < total; ++n) {
+    for (long long n = r.step; n < total; ++n) {
+      if (control.stop_requested && control.stop_requested()) {
+        write_checkpoint(ts);
+        log << "stopped on request at step " << n << "; checkpoint written" << std::endl;
+        return 4;
+      }
       const Pose pose = prescribed_pose(fc, solver.time() + params.dt);
       const StepStats st = solver.step(grid_pose(pose));
-      max_cfl = std::max(max_cfl, st.cfl);
-      if (fc.fields_every > 0 && solver.time() >= field_index * fc.fields_every - 0.5 * params.dt)
+      r.step = n + 1;
+      r.max_cfl = std::max(r.max_cfl, st.cfl);
+      if (fc.fields_every > 0 &&
+          solver.time() >= static_cast<double>(r.field_index) * fc.fields_every - 0.5 * params.dt)
         output_fields(pose);
       if (cv) {
-        m_box[2] = m_box[1];
-        m_box[1] = m_box[0];
-        m_box[0] = cv->momentum(*cartesian);
+        r.m_box[2] = r.m_box[1];
+        r.m_box[1] = r.m_box[0];
+        r.m_box[0] = cv->momentum(*cartesian);
       }
-      if (solver.steps() % fc.every != 0 && n + 1 != total)
+      // After this step's outputs, so that the resumed run writes the next step's.
+      const bool checkpoint_due = r.step % fc.checkpoint_every == 0 && r.step < total;
+      if (solver.steps() % fc.every != 0 && n + 1 != total) {
+        if (checkpoint_due)
+          write_checkpoint(ts);
         continue;
+      }
       const Forces f = body_forces(pose);
       const double CD = f.force.x / q, CL = f.force.y / q,
                    CM = f.moment / (q * fc.reference_length);
@@ -223,9 +326,10 @@ int run_prescribed(const CaseConfig& c, const std::filesystem::path& out,
       double CD_cv = 0, CL_cv = 0;
       if (cv) {
         // One-sided second-order difference (first order on the first two steps).
-        const Vec2 dmdt = solver.steps() >= 2 ? (1.0 / (2.0 * params.dt)) *
-                                                    (3.0 * m_box[0] - 4.0 * m_box[1] + m_box[2])
-                                              : (1.0 / params.dt) * (m_box[0] - m_box[1]);
+        const Vec2 dmdt =
+            solver.steps() >= 2
+                ? (1.0 / (2.0 * params.dt)) * (3.0 * r.m_box[0] - 4.0 * r.m_box[1] + r.m_box[2])
+                : (1.0 / params.dt) * (r.m_box[0] - r.m_box[1]);
         // The box's momentum counts the body's own volume at the rigid velocity (the solid
         // nodes hold it); the fluid's rate of change is the rest.
         Vec2 body_inertia;
@@ -237,29 +341,27 @@ int run_prescribed(const CaseConfig& c, const std::filesystem::path& out,
         ts << "," << CD_cv << "," << CL_cv;
       }
       ts << "\n";
-      if (solver.time() >= fc.average_from) {
-        tt.push_back(solver.time());
-        cd.push_back(CD);
-        cl.push_back(CL);
-        cd_cv.push_back(CD_cv);
-        cl_cv.push_back(CL_cv);
-      }
+      if (checkpoint_due)
+        write_checkpoint(ts);
       pr.step = solver.steps();
       pr.t = solver.time();
       pr.cd = CD;
       pr.cl = CL;
       pr.wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
-      if (progress)
-        progress(pr);
+      if (control.progress)
+        control.progress(pr);
     }
   } catch (const DivergenceError& e) {
     status = "diverged";
     message = e.what();
     log << "diverged: " << message << "\n";
   }
-  ts.flush();
+  ts.close();
   if (!ts)
-    throw std::runtime_error("cannot write " + (out / "timeseries.csv").string() + " (disk full?)");
+    throw std::runtime_error("cannot write " + ts_path.string() + " (disk full?)");
+  const Averaged avg = read_averaged(ts_path, fc.average_from, cv.has_value());
+  const std::vector<double>&tt = avg.t, &cd = avg.cd, &cl = avg.cl, &cd_cv = avg.cd_cv,
+        &cl_cv = avg.cl_cv;
   const double wall =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
   nlohmann::json m;
@@ -285,17 +387,18 @@ int run_prescribed(const CaseConfig& c, const std::filesystem::path& out,
   m["nu"] = params.nu;
   // The O-grid has its own schemes: upwinded vorticity advection, a direct streamfunction solve.
   m["convection"] = body_fitted ? ogrid_advection_name(op) : fc.convection;
-  m["max_cfl"] = max_cfl;
+  m["max_cfl"] = r.max_cfl;
   m["threads"] = thread_count();
+  // This session's work: a resumed run times its own steps.
+  const long long timed = solver.steps() - steps_at_start;
   m["wall_s"] = wall;
-  m["ns_per_cell_step"] =
-      solver.steps() > 0 ? 1e9 * wall / (double(solver.steps()) * solver.cells()) : 0;
+  m["timed_steps"] = timed;
+  m["ns_per_cell_step"] = timed > 0 ? 1e9 * wall / (double(timed) * solver.cells()) : 0;
   m["average_from"] = fc.average_from;
-  m["pressure"] = {
-      {"solver", body_fitted ? "fft-tridiagonal" : fc.pressure_solver},
-      {"tolerance", fc.pressure_tolerance},
-      {"iterations_per_step",
-       solver.steps() > 0 ? double(solver.pressure_iterations()) / double(solver.steps()) : 0.0}};
+  m["pressure"] = {{"solver", body_fitted ? "fft-tridiagonal" : fc.pressure_solver},
+                   {"tolerance", fc.pressure_tolerance},
+                   {"iterations_per_step",
+                    timed > 0 ? double(solver.pressure_iterations()) / double(timed) : 0.0}};
   if (!cd.empty()) {
     double mcd = 0, mcl = 0, lo = cl[0], hi = cl[0];
     for (std::size_t k = 0; k < cd.size(); ++k) {

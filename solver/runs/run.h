@@ -5,6 +5,10 @@
 //   metrics.json     written last (atomically): its presence with "status": "finished"
 //                    marks a complete run
 //   log.txt          what happened, with timings
+//   checkpoint/state.bin  the flow's state and the run's counters, every checkpoint_every steps
+//                    ([output]) and when stopped on request
+// A resumed run continues from its checkpoint; its files are byte-identical to those of a run
+// that was never interrupted (the timings in metrics.json and log.txt aside).
 #include "case_config.h"
 
 #include <filesystem>
@@ -14,11 +18,20 @@ namespace wap {
 
 struct RunProgress {
   long long step = 0, total_steps = 0;
-  double t = 0, t_end = 0, wall = 0, cd = 0, cl = 0;
+  long long start_step = 0; // where this session began (a resumed run's checkpoint)
+  double t = 0, t_end = 0, wall = 0, cd = 0, cl = 0; // wall: this session's
 };
 
-// Returns 0 when finished, 3 when the flow diverged (metrics.json then says so).
+struct PrescribedControl {
+  std::function<void(const RunProgress&)> progress;
+  std::function<bool()> stop_requested; // polled each step (signals)
+  bool resume = false;                  // continue `out` from its checkpoint
+};
+
+// Returns 0 when finished, 3 when the flow diverged (metrics.json then says so), 4 when
+// stopped on request (a checkpoint written). Resuming a run whose case.toml differs from
+// this case, or that has no checkpoint, is an InputError.
 int run_prescribed(const CaseConfig& c, const std::filesystem::path& out,
-                   const std::function<void(const RunProgress&)>& progress);
+                   const PrescribedControl& control = {});
 
 } // namespace wap

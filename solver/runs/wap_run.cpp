@@ -1,6 +1,7 @@
 #include "wap_run.h"
 
 #include "atomic_file.h"
+#include "checkpoint.h"
 #include "error.h"
 #include "foil_flow.h"
 #include "forces.h"
@@ -11,7 +12,6 @@
 
 #include <chrono>
 #include <cmath>
-#include <cstring>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -21,7 +21,8 @@ namespace wap {
 
 namespace {
 namespace fs = std::filesystem;
-constexpr char kMagic[8] = {'W', 'A', 'P', 'C', 'K', 'P', 'T', '1'};
+constexpr CheckpointTag kTag = {'W', 'A', 'P', 'C', 'K', 'P', 'T', '1'};
+constexpr std::size_t kHeadSize = 11;
 
 // Everything besides the flow fields that a resumed run needs to continue bit for bit.
 struct RunState {
@@ -34,52 +35,24 @@ struct RunState {
   long long field_index = 0; // outputs written so far; the next is due at index * interval
 };
 
-void put(std::string& b, const void* p, std::size_t n) {
-  b.append(static_cast<const char*>(p), n);
-}
-
 void write_checkpoint(const fs::path& dir, const RunState& r, const FoilFlow& flow,
                       std::vector<double>& scratch) {
-  flow.save(scratch);
-  std::string b;
-  b.reserve(64 + scratch.size() * 8);
-  put(b, kMagic, 8);
-  const double head[] = {static_cast<double>(r.step),
-                         r.pitch.theta,
-                         r.pitch.omega,
-                         r.pitch.alpha,
-                         r.CM,
-                         static_cast<double>(r.ts_bytes),
-                         r.max_cfl,
-                         static_cast<double>(r.iterations),
-                         static_cast<double>(r.max_iterations),
-                         static_cast<double>(r.unconverged),
-                         static_cast<double>(r.field_index)};
-  put(b, head, sizeof head);
-  const std::uint64_t n = scratch.size();
-  put(b, &n, sizeof n);
-  put(b, scratch.data(), scratch.size() * sizeof(double));
-  fs::create_directories(dir);
-  write_file_atomic(dir / "state.bin", b);
+  const std::vector<double> head = {static_cast<double>(r.step),
+                                    r.pitch.theta,
+                                    r.pitch.omega,
+                                    r.pitch.alpha,
+                                    r.CM,
+                                    static_cast<double>(r.ts_bytes),
+                                    r.max_cfl,
+                                    static_cast<double>(r.iterations),
+                                    static_cast<double>(r.max_iterations),
+                                    static_cast<double>(r.unconverged),
+                                    static_cast<double>(r.field_index)};
+  write_checkpoint_file(dir / "state.bin", kTag, head, flow, scratch);
 }
 
 RunState read_checkpoint(const fs::path& file, FoilFlow& flow) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in)
-    throw InputError("cannot resume: " + file.string() + " does not exist");
-  char magic[8];
-  double head[11];
-  std::uint64_t n = 0;
-  in.read(magic, 8);
-  in.read(reinterpret_cast<char*>(head), sizeof head);
-  in.read(reinterpret_cast<char*>(&n), sizeof n);
-  if (!in || std::memcmp(magic, kMagic, 8) != 0 || n > (1ULL << 34))
-    throw InputError("cannot resume: " + file.string() + " is not a wap checkpoint");
-  std::vector<double> data(n);
-  in.read(reinterpret_cast<char*>(data.data()), static_cast<std::streamsize>(n * sizeof(double)));
-  if (!in)
-    throw InputError("cannot resume: " + file.string() + " is truncated");
-  flow.load(data);
+  const std::vector<double> head = read_checkpoint_file(file, kTag, kHeadSize, flow);
   RunState r;
   r.step = static_cast<long long>(head[0]);
   r.pitch = {head[1], head[2], head[3]};

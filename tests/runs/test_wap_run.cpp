@@ -1,5 +1,6 @@
 #include "atomic_file.h"
 #include "error.h"
+#include "file_text.h"
 #include "pvd.h"
 #include "wap_run.h"
 
@@ -20,6 +21,7 @@
 #include <vtkXMLRectilinearGridReader.h>
 
 using namespace wap;
+using wap::test::slurp;
 namespace fs = std::filesystem;
 
 namespace {
@@ -40,13 +42,6 @@ ramp_time = 0.5
 t_end = 1.5
 checkpoint_every = 40
 )";
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 // The rows of a run's timeseries.csv after its header, as numbers.
 std::vector<std::vector<double>> timeseries_rows(const fs::path& dir) {
