@@ -11,7 +11,11 @@
 #   1. the target mesh is moved to its pose at T by moveDynamicMesh in one step of length T
 #      (solid-body motion is absolute, so one step lands on the table's pose at T);
 #   2. T/uniform (which would restart with that step's deltaT) and meshPhi are removed;
-#   3. mapFields -consistent interpolates SOURCE's U and p at T onto the target's cells.
+#   3. mapFields -consistent interpolates SOURCE's U and p at T onto the target's cells;
+#   4. the old-time fields it maps too (U_0, p_0, ...: the source's previous step, on the source's
+#      step length) are removed, so that the target's first step starts clean from U and p alone.
+#      With a mapped U_0, G4n's first momentum solve stopped on a floating-point exception
+#      (twentieth session).
 # Then run pimpleFoam in TARGET: it starts from its latest time, T (startFrom latestTime),
 # with its own deltaT; its forces go to postProcessing/forces/T/, which
 # scripts/openfoam_reference_csv.py joins with any earlier start. The first ~0.1 time units
@@ -57,4 +61,5 @@ fi
 rm -rf "$T/uniform" "$T"/meshPhi*
 cp 0/U 0/p "$T/"
 mapFields "$src" -sourceTime "$T" -consistent > log.mapFields 2>&1
+rm -f "$T"/*_0
 echo "mapped $src at t = $T onto $tgt (log.mapFields); now run pimpleFoam in $tgt"
