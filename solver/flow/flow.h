@@ -50,6 +50,7 @@ public:
 
 struct StepStats {
   double cfl = 0.0;
+  int substeps = 1; // the O-grid splits a step where its CFL number would pass its target
   double max_divergence = 0.0; // after projection, fluid cells
 };
 

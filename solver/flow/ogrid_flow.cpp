@@ -563,6 +563,7 @@ StepStats OGridFlow::advance(const Pose& target) {
   const int substeps = 1 << level;
   const double dt_in = dt / substeps;
   StepStats st;
+  st.substeps = substeps;
   const Pose start = pose_;
   for (int k = 0; k < substeps; ++k) {
     if (k > 0)

@@ -244,6 +244,7 @@ int run_prescribed(const CaseConfig& c, const std::filesystem::path& out,
       r.m_box[0] = r.m_box[1] = r.m_box[2] = cv->momentum(*cartesian);
   }
   const long long steps_at_start = r.step; // this session's work, for the timings
+  long long substeps = 0;                  // this session's, summed over its steps
   std::ofstream ts(ts_path, std::ios::app);
   ts.precision(12);
   const long long total = static_cast<long long>(std::ceil(fc.t_end / params.dt - 1e-9));
@@ -292,11 +293,15 @@ int run_prescribed(const CaseConfig& c, const std::filesystem::path& out,
     for (long long n = r.step; n < total; ++n) {
       if (control.stop_requested && control.stop_requested()) {
         write_checkpoint(ts);
-        log << "stopped on request at step " << n << "; checkpoint written" << std::endl;
+        log << "stopped on request at step " << n << "; checkpoint written (this session "
+            << n - steps_at_start << " steps, "
+            << (n > steps_at_start ? double(substeps) / double(n - steps_at_start) : 0.0)
+            << " substeps per step)" << std::endl;
         return 4;
       }
       const Pose pose = prescribed_pose(fc, solver.time() + params.dt);
       const StepStats st = solver.step(grid_pose(pose));
+      substeps += st.substeps;
       r.step = n + 1;
       r.max_cfl = std::max(r.max_cfl, st.cfl);
       if (fc.fields_every > 0 &&
@@ -394,6 +399,8 @@ int run_prescribed(const CaseConfig& c, const std::filesystem::path& out,
   m["wall_s"] = wall;
   m["timed_steps"] = timed;
   m["ns_per_cell_step"] = timed > 0 ? 1e9 * wall / (double(timed) * solver.cells()) : 0;
+  // What a step cost in solves: the O-grid splits steps where the flow is fast (1 otherwise).
+  m["substeps_per_step"] = timed > 0 ? double(substeps) / double(timed) : 0.0;
   m["average_from"] = fc.average_from;
   m["pressure"] = {{"solver", body_fitted ? "fft-tridiagonal" : fc.pressure_solver},
                    {"tolerance", fc.pressure_tolerance},
@@ -427,7 +434,9 @@ int run_prescribed(const CaseConfig& c, const std::filesystem::path& out,
     }
   }
   write_file_atomic(out / "metrics.json", m.dump(2) + "\n");
-  log << status << " after " << solver.steps() << " steps in " << wall << " s\n";
+  log << status << " after " << solver.steps() << " steps in " << wall << " s (this session "
+      << timed << " steps, " << (timed > 0 ? double(substeps) / double(timed) : 0.0)
+      << " substeps per step)\n";
   return status == "finished" ? 0 : 3;
 }
 

@@ -193,6 +193,7 @@ int run_wap(const CaseConfig& c, const fs::path& out, const RunControl& control)
   }
   // This session's work, for the performance block: a resumed run's wall time starts anew.
   const long long fluid_steps_at_start = r.iterations, steps_at_start = r.step;
+  long long substeps = 0; // this session's, of each step's first fluid solve
   log << "case " << c.name << ": preset " << w.preset << ", ";
   if (body_fitted) {
     log << "body-fitted O-grid " << og->n() << " x " << og->m() + 1 << " = " << og->nodes()
@@ -319,6 +320,7 @@ int run_wap(const CaseConfig& c, const fs::path& out, const RunControl& control)
       r.step = n + 1;
       r.max_cfl = std::max(r.max_cfl, st.cfl);
       r.iterations += iters;
+      substeps += st.substeps;
       r.max_iterations = std::max<long long>(r.max_iterations, iters);
       const double CT = -2.0 * f.force.x, CL = 2.0 * f.force.y;
       if (!std::isfinite(CT) || !std::isfinite(r.CM) || !std::isfinite(next.theta))
@@ -445,6 +447,9 @@ int run_wap(const CaseConfig& c, const fs::path& out, const RunControl& control)
       {"pressure_iterations_per_fluid_step",
        fluid_steps > 0 ? double(flow.pressure_iterations()) / double(fluid_steps) : 0.0},
       {"threads", thread_count()},
+      // the O-grid splits steps where the flow is fast (1 otherwise)
+      {"substeps_per_step",
+       r.step > steps_at_start ? double(substeps) / double(r.step - steps_at_start) : 0.0},
       {"ns_per_cell_step",
        timed_steps > 0 ? 1e9 * wall / (double(timed_steps) * flow.cells()) : 0.0}};
   write_file_atomic(out / "metrics.json", m.dump(2) + "\n");

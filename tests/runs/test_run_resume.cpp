@@ -92,7 +92,8 @@ y_max = 0.8
 
 nlohmann::json results(const fs::path& dir) {
   nlohmann::json m = nlohmann::json::parse(slurp(dir / "metrics.json"));
-  for (const char* timing : {"wall_s", "timed_steps", "ns_per_cell_step", "threads"})
+  for (const char* timing :
+       {"wall_s", "timed_steps", "ns_per_cell_step", "threads", "substeps_per_step"})
     m.erase(timing); // this session's work, by nature different
   m["pressure"].erase("iterations_per_step");
   return m;
@@ -166,5 +167,27 @@ TEST(PrescribedRun, ResumeRefusesADifferentCaseOrAMissingCheckpoint) {
     EXPECT_NE(std::string(e.what()).find("state.bin does not exist"), std::string::npos)
         << e.what();
   }
+  fs::remove_all(dir);
+}
+
+// metrics.json's substeps_per_step says what a step cost: the O-grid splits a step where its
+// CFL number would pass its target, so a step twice as long is split about twice as often; the
+// Cartesian solver never splits.
+TEST(PrescribedRun, MetricsCountTheOGridsSubsteps) {
+  const fs::path dir = scratch_dir("wap_prescribed_substeps");
+  auto substeps = [&](const char* text, double dt, const std::string& name) {
+    CaseConfig c = parse_case(text, "substeps.toml");
+    c.flow->dt = dt;
+    c.flow->fields_every = 0.0;
+    EXPECT_EQ(run_prescribed(c, dir / name), 0);
+    return nlohmann::json::parse(slurp(dir / name / "metrics.json"))["substeps_per_step"]
+        .get<double>();
+  };
+  const double one = substeps(kOGridCase, 2e-3, "ogrid_dt"),
+               two = substeps(kOGridCase, 4e-3, "ogrid_2dt");
+  EXPECT_GT(one, 1.5);
+  EXPECT_GT(two / one, 1.6);
+  EXPECT_LT(two / one, 2.4);
+  EXPECT_EQ(substeps(kCartesianCase, 0.0, "cartesian"), 1.0);
   fs::remove_all(dir);
 }
