@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <cstring>
 #include <fstream>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 
@@ -30,6 +31,15 @@ void write_checkpoint_file(const std::filesystem::path& file, const CheckpointTa
   put(b, scratch.data(), scratch.size() * sizeof(double));
   std::filesystem::create_directories(file.parent_path());
   write_file_atomic(file, b);
+}
+
+void require_same_case(const std::filesystem::path& run_dir, const std::string& resolved) {
+  std::ifstream in(run_dir / "case.toml", std::ios::binary);
+  std::ostringstream was;
+  was << in.rdbuf();
+  if (!in || was.str() != resolved)
+    throw InputError("cannot resume " + run_dir.string() +
+                     ": its case.toml differs from this case (or is missing)");
 }
 
 std::vector<double> read_checkpoint_file(const std::filesystem::path& file,

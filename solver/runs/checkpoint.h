@@ -7,6 +7,7 @@
 
 #include <array>
 #include <filesystem>
+#include <string>
 #include <vector>
 
 namespace wap {
@@ -21,6 +22,10 @@ void write_checkpoint_file(const std::filesystem::path& file, const CheckpointTa
 // Loads the flow's state into `flow` and returns the head (head_size doubles). Throws
 // InputError naming the file when it is missing, of another kind, truncated, or from a
 // different grid.
+// A run resumes only with the case it was started with: throws InputError unless
+// run_dir/case.toml holds exactly `resolved` (the case as the run writes it).
+void require_same_case(const std::filesystem::path& run_dir, const std::string& resolved);
+
 std::vector<double> read_checkpoint_file(const std::filesystem::path& file,
                                          const CheckpointTag& tag, std::size_t head_size,
                                          FoilFlow& flow);

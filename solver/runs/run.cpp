@@ -111,12 +111,7 @@ int run_prescribed(const CaseConfig& c, const std::filesystem::path& out,
   resolved << "# resolved by wap: every default written out\n" << to_toml(c) << "\n";
   const fs::path ts_path = out / "timeseries.csv", ck_dir = out / "checkpoint";
   if (control.resume) {
-    std::ifstream in(out / "case.toml", std::ios::binary);
-    std::ostringstream was;
-    was << in.rdbuf();
-    if (!in || was.str() != resolved.str())
-      throw InputError("cannot resume " + out.string() +
-                       ": its case.toml differs from this case (or is missing)");
+    require_same_case(out, resolved.str());
   } else {
     fs::create_directories(out, ec);
     if (ec)

@@ -66,13 +66,6 @@ RunState read_checkpoint(const fs::path& file, FoilFlow& flow) {
   return r;
 }
 
-std::string read_text(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 // Columns t, CT, theta of timeseries.csv.
 void read_series(const fs::path& p, std::vector<double>& t, std::vector<double>& ct,
                  std::vector<double>& th, std::vector<double>& cl) {
@@ -142,9 +135,7 @@ int run_wap(const CaseConfig& c, const fs::path& out, const RunControl& control)
   resolved << "# resolved by wap: every default written out\n" << to_toml(c) << "\n";
   const fs::path ts_path = out / "timeseries.csv", ck_dir = out / "checkpoint";
   if (control.resume) {
-    if (!fs::exists(out / "case.toml") || read_text(out / "case.toml") != resolved.str())
-      throw InputError("cannot resume " + out.string() +
-                       ": its case.toml differs from this case (or is missing)");
+    require_same_case(out, resolved.str());
   } else {
     std::error_code ec;
     fs::create_directories(out, ec);
