@@ -240,6 +240,9 @@ int run_prescribed(const CaseConfig& c, const std::filesystem::path& out,
   }
   const long long steps_at_start = r.step; // this session's work, for the timings
   long long substeps = 0;                  // this session's, summed over its steps
+  const auto substeps_per = [&](long long steps) {
+    return steps > 0 ? double(substeps) / double(steps) : 0.0;
+  };
   std::ofstream ts(ts_path, std::ios::app);
   ts.precision(12);
   const long long total = static_cast<long long>(std::ceil(fc.t_end / params.dt - 1e-9));
@@ -282,6 +285,41 @@ int run_prescribed(const CaseConfig& c, const std::filesystem::path& out,
     snap.CT = -snap.CD;
     series.add(static_cast<int>(r.field_index++), snap);
   };
+  // One row of timeseries.csv for the step just taken (and the progress shown for it).
+  auto write_row = [&](const Pose& pose, const StepStats& st) {
+    const Forces f = body_forces(pose);
+    const double CD = f.force.x / q, CL = f.force.y / q, CM = f.moment / (q * fc.reference_length);
+    if (!std::isfinite(CD) || !std::isfinite(CL))
+      throw DivergenceError("the forces became NaN at t = " + std::to_string(solver.time()));
+    ts << solver.time() << "," << pose.position.x << "," << pose.position.y << "," << pose.angle
+       << "," << pose.velocity.x << "," << pose.velocity.y << "," << pose.omega << "," << CD << ","
+       << CL << "," << CM << "," << st.cfl << "," << f.viscous_force.x / q << ","
+       << f.viscous_force.y / q;
+    double CD_cv = 0, CL_cv = 0;
+    if (cv) {
+      // One-sided second-order difference (first order on the first two steps).
+      const Vec2 dmdt = solver.steps() >= 2 ? (1.0 / (2.0 * params.dt)) *
+                                                  (3.0 * r.m_box[0] - 4.0 * r.m_box[1] + r.m_box[2])
+                                            : (1.0 / params.dt) * (r.m_box[0] - r.m_box[1]);
+      // The box's momentum counts the body's own volume at the rigid velocity (the solid
+      // nodes hold it); the fluid's rate of change is the rest.
+      Vec2 body_inertia;
+      if (shape)
+        body_inertia = shape->area() * pose.acceleration_at(pose.to_lab(shape->centroid()));
+      const Vec2 f_cv = -1.0 * (dmdt - body_inertia + cv->face_term(*cartesian));
+      CD_cv = f_cv.x / q;
+      CL_cv = f_cv.y / q;
+      ts << "," << CD_cv << "," << CL_cv;
+    }
+    ts << "\n";
+    pr.step = solver.steps();
+    pr.t = solver.time();
+    pr.cd = CD;
+    pr.cl = CL;
+    pr.wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
+    if (control.progress)
+      control.progress(pr);
+  };
   try {
     if (fc.fields_every > 0 && !control.resume)
       output_fields(prescribed_pose(fc, 0.0));
@@ -289,8 +327,7 @@ int run_prescribed(const CaseConfig& c, const std::filesystem::path& out,
       if (control.stop_requested && control.stop_requested()) {
         write_checkpoint(ts);
         log << "stopped on request at step " << n << "; checkpoint written (this session "
-            << n - steps_at_start << " steps, "
-            << (n > steps_at_start ? double(substeps) / double(n - steps_at_start) : 0.0)
+            << n - steps_at_start << " steps, " << substeps_per(n - steps_at_start)
             << " substeps per step)" << std::endl;
         return 4;
       }
@@ -307,49 +344,11 @@ int run_prescribed(const CaseConfig& c, const std::filesystem::path& out,
         r.m_box[1] = r.m_box[0];
         r.m_box[0] = cv->momentum(*cartesian);
       }
+      if (solver.steps() % fc.every == 0 || n + 1 == total)
+        write_row(pose, st);
       // After this step's outputs, so that the resumed run writes the next step's.
-      const bool checkpoint_due = r.step % fc.checkpoint_every == 0 && r.step < total;
-      if (solver.steps() % fc.every != 0 && n + 1 != total) {
-        if (checkpoint_due)
-          write_checkpoint(ts);
-        continue;
-      }
-      const Forces f = body_forces(pose);
-      const double CD = f.force.x / q, CL = f.force.y / q,
-                   CM = f.moment / (q * fc.reference_length);
-      if (!std::isfinite(CD) || !std::isfinite(CL))
-        throw DivergenceError("the forces became NaN at t = " + std::to_string(solver.time()));
-      ts << solver.time() << "," << pose.position.x << "," << pose.position.y << "," << pose.angle
-         << "," << pose.velocity.x << "," << pose.velocity.y << "," << pose.omega << "," << CD
-         << "," << CL << "," << CM << "," << st.cfl << "," << f.viscous_force.x / q << ","
-         << f.viscous_force.y / q;
-      double CD_cv = 0, CL_cv = 0;
-      if (cv) {
-        // One-sided second-order difference (first order on the first two steps).
-        const Vec2 dmdt =
-            solver.steps() >= 2
-                ? (1.0 / (2.0 * params.dt)) * (3.0 * r.m_box[0] - 4.0 * r.m_box[1] + r.m_box[2])
-                : (1.0 / params.dt) * (r.m_box[0] - r.m_box[1]);
-        // The box's momentum counts the body's own volume at the rigid velocity (the solid
-        // nodes hold it); the fluid's rate of change is the rest.
-        Vec2 body_inertia;
-        if (shape)
-          body_inertia = shape->area() * pose.acceleration_at(pose.to_lab(shape->centroid()));
-        const Vec2 f_cv = -1.0 * (dmdt - body_inertia + cv->face_term(*cartesian));
-        CD_cv = f_cv.x / q;
-        CL_cv = f_cv.y / q;
-        ts << "," << CD_cv << "," << CL_cv;
-      }
-      ts << "\n";
-      if (checkpoint_due)
+      if (r.step % fc.checkpoint_every == 0 && r.step < total)
         write_checkpoint(ts);
-      pr.step = solver.steps();
-      pr.t = solver.time();
-      pr.cd = CD;
-      pr.cl = CL;
-      pr.wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
-      if (control.progress)
-        control.progress(pr);
     }
   } catch (const DivergenceError& e) {
     status = "diverged";
@@ -395,7 +394,7 @@ int run_prescribed(const CaseConfig& c, const std::filesystem::path& out,
   m["timed_steps"] = timed;
   m["ns_per_cell_step"] = timed > 0 ? 1e9 * wall / (double(timed) * solver.cells()) : 0;
   // What a step cost in solves: the O-grid splits steps where the flow is fast (1 otherwise).
-  m["substeps_per_step"] = timed > 0 ? double(substeps) / double(timed) : 0.0;
+  m["substeps_per_step"] = substeps_per(timed);
   m["average_from"] = fc.average_from;
   m["pressure"] = {{"solver", body_fitted ? "fft-tridiagonal" : fc.pressure_solver},
                    {"tolerance", fc.pressure_tolerance},
@@ -430,8 +429,7 @@ int run_prescribed(const CaseConfig& c, const std::filesystem::path& out,
   }
   write_file_atomic(out / "metrics.json", m.dump(2) + "\n");
   log << status << " after " << solver.steps() << " steps in " << wall << " s (this session "
-      << timed << " steps, " << (timed > 0 ? double(substeps) / double(timed) : 0.0)
-      << " substeps per step)\n";
+      << timed << " steps, " << substeps_per(timed) << " substeps per step)\n";
   return status == "finished" ? 0 : 3;
 }
 
