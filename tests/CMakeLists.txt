@@ -23,6 +23,7 @@ set(WAP_TEST_SOURCES
   runs/test_wap_run.cpp
   runs/test_run_frames.cpp
   runs/test_run_resume.cpp
+  runs/test_run_start_from.cpp
   runs/test_metrics.cpp
   runs/test_history_compare.cpp
   render/test_render.cpp

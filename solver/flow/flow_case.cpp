@@ -172,6 +172,13 @@ FlowCase read_flow_case(TableReader& root) {
     c.u_max = t.number("u_max", c.u_max, {0.0, 1e3});
     c.t_end = t.number("t_end", c.t_end, {0.0, 1e7});
     c.max_cfl = t.number("max_cfl", c.max_cfl, {0.01, 100.0});
+    c.start_from = t.text("start_from", c.start_from);
+    if (!c.start_from.empty()) {
+      std::filesystem::path dir = c.start_from;
+      if (dir.is_relative())
+        dir = std::filesystem::absolute(std::filesystem::path(t.file()).parent_path() / dir);
+      c.start_from = dir.lexically_normal().string();
+    }
     t.finish();
     if (c.path && c.t_end > c.path->t_last() + 1e-12)
       throw InputError(t.where("t_end") + " = " + std::to_string(c.t_end) +
@@ -296,6 +303,8 @@ void write_flow_case(const FlowCase& c, toml::table& root) {
                                             {"u_max", c.u_max},
                                             {"t_end", c.t_end},
                                             {"max_cfl", c.max_cfl}});
+  if (!c.start_from.empty()) // (written only when set: from-rest cases keep their text)
+    root["time"].as_table()->insert_or_assign("start_from", c.start_from);
   root.insert_or_assign("output", toml::table{{"every", c.every},
                                               {"checkpoint_every", c.checkpoint_every},
                                               {"reference_length", c.reference_length},

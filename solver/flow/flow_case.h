@@ -75,6 +75,9 @@ struct FlowCase {
   // [time]
   double dt = 0.0, cfl = 0.3, t_end = 10.0, u_max = 0.0; // dt = 0: from cfl and u_max
   double max_cfl = 1.5;
+  // A run directory (given; absolute once read) whose last checkpoint this run starts from,
+  // interpolated onto this case's O-grid, instead of from rest ("": from rest).
+  std::string start_from;
   // [output]
   int every = 1;
   int checkpoint_every = 2000; // steps between RUN/checkpoint/state.bin (wap run --resume)

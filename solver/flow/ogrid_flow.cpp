@@ -656,6 +656,41 @@ void OGridFlow::add_vorticity(const std::function<double(Vec2)>& w) {
   solve_wall(implicit(level_), pose_);
 }
 
+void OGridFlow::start_from(const OGridFlow& src, const Pose& pose) {
+  const OGridSpec &a = grid_.spec(), &b = src.grid_.spec();
+  const auto same = [](double x, double y) { return std::abs(x - y) <= 1e-12 * std::abs(x); };
+  if (!same(a.a, b.a) || !same(a.b, b.b) || !same(a.centre.x, b.centre.x) ||
+      !same(a.centre.y + 1.0, b.centre.y + 1.0))
+    throw std::invalid_argument("O-grid start: the source flow is round another ellipse (semi-"
+                                "axes or centre differ)");
+  // Every node's vorticity from src, the wall's too, and the streamfunction for it with src's
+  // wall value psi_b: on src's own grid this is src's state. The wall is not solved here: the
+  // wall system adds its response along each line to the interior (the implicit diffusion of
+  // a step), which src's interior already holds; the first step solves it.
+  const int n = grid_.n(), m = grid_.m();
+  for (int k = 0; k < grid_.nodes(); ++k) {
+    Vec2 w;
+    double omega = 0.0;
+    omega_[k] = src.sample(grid_.position(k), w, omega) ? omega : 0.0;
+  }
+  t_ = src.t_;
+  psi_b_ = src.psi_b_;
+  pose_ = pose;
+  for (int i = 0; i < n; ++i)
+    psi_[i] = 0.0;
+  far_field_streamfunction(pose, t_, psi_);
+  for (int k = n; k < n * m; ++k)
+    psi_[k] = -grid_.h2(k) * (omega_[k] - 2.0 * pose.omega);
+  poisson_.solve(psi_);
+  for (int k = 0; k < grid_.nodes(); ++k)
+    psi_[k] += psi_b_ * phi_[k];
+  n_ = 0;
+  have_old_ = false;
+  std::fill(r_old_.begin(), r_old_.end(), 0.0);
+  dt_prev_ = params_.dt;
+  level_ = 0;
+}
+
 void OGridFlow::solve_wall(const Implicit& op, const Pose& pose) {
   pose_ = pose;
   const int n = grid_.n(), m = grid_.m(), L = op.support;
@@ -742,8 +777,11 @@ bool OGridFlow::sample(Vec2 X, Vec2& w, double& omega) const {
   const double two_pi = 2.0 * std::numbers::pi;
   eta = std::fmod(eta + two_pi, two_pi);
   const int n = grid_.n(), m = grid_.m();
-  if (xi < grid_.xi(0) || xi > grid_.xi(m))
+  // (a point on the wall or the far field, within round-off of the map, is on it)
+  const double slack = 1e-12 * grid_.xi(m);
+  if (xi < grid_.xi(0) - slack || xi > grid_.xi(m) + slack)
     return false;
+  xi = std::clamp(xi, grid_.xi(0), grid_.xi(m));
   int j = 0;
   {
     int lo = 0, hi = m;

@@ -132,6 +132,14 @@ public:
   // the streamfunction and the wall vorticity for it: an initial condition (a vortex to be
   // convected past the body), to be called before the first step.
   void add_vorticity(const std::function<double(Vec2)>& w);
+  // Starts this flow from another O-grid's flow round the same ellipse (another resolution,
+  // spacing or far field), as OpenFOAM's mapFields starts a finer grid from a coarser one:
+  // at src's time, with src's vorticity interpolated at every node (bilinear in src's
+  // elliptic coordinates; zero beyond src's far field), the streamfunction solved for it with
+  // src's wall value, and an Euler first step (the AB2 history belongs to src's step), whose
+  // wall solve makes the wall no-slip on this grid. Throws std::invalid_argument when the
+  // ellipses differ.
+  void start_from(const OGridFlow& src, const Pose& pose);
 
   // Force on the body (lab frame, density 1) and moment about the pivot, at the current time
   // and pose.

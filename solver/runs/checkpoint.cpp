@@ -42,6 +42,13 @@ void require_same_case(const std::filesystem::path& run_dir, const std::string& 
                      ": its case.toml differs from this case (or is missing)");
 }
 
+CheckpointTag read_checkpoint_tag(const std::filesystem::path& file) {
+  CheckpointTag tag{};
+  std::ifstream in(file, std::ios::binary);
+  in.read(tag.data(), tag.size());
+  return in ? tag : CheckpointTag{};
+}
+
 std::vector<double> read_checkpoint_file(const std::filesystem::path& file,
                                          const CheckpointTag& tag, std::size_t head_size,
                                          FoilFlow& flow) {

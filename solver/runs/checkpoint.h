@@ -26,6 +26,10 @@ void write_checkpoint_file(const std::filesystem::path& file, const CheckpointTa
 // run_dir/case.toml holds exactly `resolved` (the case as the run writes it).
 void require_same_case(const std::filesystem::path& run_dir, const std::string& resolved);
 
+// The tag a checkpoint file starts with (all zero when it cannot be read), so that a run can
+// read the older versions of its own kind.
+CheckpointTag read_checkpoint_tag(const std::filesystem::path& file);
+
 std::vector<double> read_checkpoint_file(const std::filesystem::path& file,
                                          const CheckpointTag& tag, std::size_t head_size,
                                          FoilFlow& flow);

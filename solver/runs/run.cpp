@@ -9,6 +9,7 @@
 #include "forces.h"
 #include "threads.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -36,7 +37,10 @@ double shedding_frequency(const std::vector<double>& t, const std::vector<double
   return up.size() > 2 ? static_cast<double>(up.size() - 1) / (up.back() - up.front()) : 0.0;
 }
 
-constexpr CheckpointTag kTag = {'W', 'A', 'P', 'C', 'K', 'P', 'F', '1'};
+// Version 2 adds the start time (runs started from another run's flow); version 1 files
+// (from rest) are still read.
+constexpr CheckpointTag kTag = {'W', 'A', 'P', 'C', 'K', 'P', 'F', '2'};
+constexpr CheckpointTag kTagV1 = {'W', 'A', 'P', 'C', 'K', 'P', 'F', '1'};
 
 // Everything besides the flow's state that a resumed run needs to continue bit for bit.
 struct PrescribedState {
@@ -45,6 +49,7 @@ struct PrescribedState {
   double max_cfl = 0.0;
   long long field_index = 0; // field outputs written so far
   Vec2 m_box[3];             // the control volume's momentum at the last three steps
+  double t0 = 0.0;           // the time the run started at (0, or its source's: start_from)
   std::vector<double> head() const {
     return {static_cast<double>(step),
             static_cast<double>(ts_bytes),
@@ -55,7 +60,8 @@ struct PrescribedState {
             m_box[1].x,
             m_box[1].y,
             m_box[2].x,
-            m_box[2].y};
+            m_box[2].y,
+            t0};
   }
   static PrescribedState from(const std::vector<double>& h) {
     PrescribedState r;
@@ -65,10 +71,42 @@ struct PrescribedState {
     r.field_index = static_cast<long long>(h.at(3));
     for (int k = 0; k < 3; ++k)
       r.m_box[k] = {h.at(4 + 2 * k), h.at(5 + 2 * k)};
+    r.t0 = h.size() > 10 ? h[10] : 0.0;
     return r;
   }
 };
-constexpr std::size_t kHeadSize = 10;
+constexpr std::size_t kHeadSize = 11, kHeadSizeV1 = 10;
+
+// A prescribed run's checkpoint (either version) into `flow`.
+PrescribedState read_state(const std::filesystem::path& file, FoilFlow& flow) {
+  const bool v1 = read_checkpoint_tag(file) == kTagV1;
+  return PrescribedState::from(
+      read_checkpoint_file(file, v1 ? kTagV1 : kTag, v1 ? kHeadSizeV1 : kHeadSize, flow));
+}
+
+// The O-grid flow of the run in `dir` at its last checkpoint, built from its case.toml: the
+// source of a run that starts from another's flow (time.start_from).
+std::unique_ptr<FoilFlow> source_flow(const std::string& where, const std::filesystem::path& dir) {
+  const std::filesystem::path case_file = dir / "case.toml", state = dir / "checkpoint/state.bin";
+  if (!std::filesystem::exists(case_file) || !std::filesystem::exists(state))
+    throw InputError(where + ": " + dir.string() +
+                     " is not a run directory with a checkpoint (case.toml and "
+                     "checkpoint/state.bin)");
+  const CaseConfig sc = load_case(case_file);
+  if (!sc.flow || sc.flow->solver != "ogrid")
+    throw InputError(where + ": " + case_file.string() +
+                     " is not an O-grid run (flow.solver = 'ogrid'): only an O-grid flow maps "
+                     "onto an O-grid");
+  const FlowCase& f = *sc.flow;
+  OGridFlowParams p;
+  p.nu = f.viscosity();
+  p.dt = 1.0; // (the source is only sampled, never stepped)
+  apply_ogrid_scheme(f, p);
+  std::unique_ptr<FoilFlow> flow =
+      make_ogrid_flow(make_ogrid_spec(f), p, prescribed_pose(f, 0.0), f.ogrid_sample_dx);
+  read_state(state, *flow);
+  return flow;
+}
 
 // The columns the metrics average, from the written timeseries.csv, so that a resumed run's
 // metrics are those of an uninterrupted one: t, CD, CL and, with a control volume, CD_cv, CL_cv.
@@ -224,13 +262,41 @@ int run_prescribed(const CaseConfig& c, const std::filesystem::path& out,
     write_checkpoint_file(ck_dir / "state.bin", kTag, r.head(), solver, scratch);
   };
   if (control.resume) {
-    r = PrescribedState::from(read_checkpoint_file(ck_dir / "state.bin", kTag, kHeadSize, solver));
+    r = read_state(ck_dir / "state.bin", solver);
     if (!fs::exists(ts_path) || fs::file_size(ts_path) < static_cast<std::uintmax_t>(r.ts_bytes))
       throw InputError("cannot resume " + out.string() + ": " + ts_path.string() +
                        " is shorter than at the checkpoint");
     fs::resize_file(ts_path, static_cast<std::uintmax_t>(r.ts_bytes));
     log << "resumed at step " << r.step << std::endl;
   } else {
+    if (!fc.start_from.empty()) {
+      // Another run's flow, interpolated onto this grid: same body, same motion at its time.
+      const std::string where = c.name + ": time.start_from";
+      if (!solver.body_fitted())
+        throw InputError(where + " needs flow.solver = 'ogrid'");
+      const std::unique_ptr<FoilFlow> src = source_flow(where, fc.start_from);
+      const OGridFlow& from = *src->body_fitted();
+      r.t0 = from.time();
+      if (!(r.t0 < fc.t_end - params.dt))
+        throw InputError(where + ": the run " + fc.start_from +
+                         " is at t = " + std::to_string(r.t0) +
+                         ", not before time.t_end = " + std::to_string(fc.t_end));
+      const Pose pose = grid_pose(prescribed_pose(fc, r.t0)), was = from.pose();
+      const double off =
+          std::max({std::abs(pose.position.x - was.position.x),
+                    std::abs(pose.position.y - was.position.y), std::abs(pose.angle - was.angle)});
+      if (off > 1e-6)
+        throw InputError(where + ": at t = " + std::to_string(r.t0) + " the body of " +
+                         fc.start_from + " is " + std::to_string(off) +
+                         " away from this case's pose (a different motion?)");
+      try {
+        solver.body_fitted()->start_from(from, pose);
+      } catch (const std::invalid_argument& e) {
+        throw InputError(where + ": " + e.what());
+      }
+      log << "started from " << fc.start_from << " at t = " << r.t0 << " (" << from.grid().n()
+          << " x " << from.grid().m() + 1 << " nodes there)" << std::endl;
+    }
     // CD_viscous, CL_viscous: the shear stress's part of CD and CL (the rest is pressure).
     std::ofstream(ts_path) << "t,x,y,angle,vx,vy,omega,CD,CL,CM,cfl,CD_viscous,CL_viscous"
                            << (cv ? ",CD_cv,CL_cv" : "") << "\n";
@@ -245,7 +311,8 @@ int run_prescribed(const CaseConfig& c, const std::filesystem::path& out,
   };
   std::ofstream ts(ts_path, std::ios::app);
   ts.precision(12);
-  const long long total = static_cast<long long>(std::ceil(fc.t_end / params.dt - 1e-9));
+  // Steps from the start time (0, or the source's) to t_end.
+  const long long total = static_cast<long long>(std::ceil((fc.t_end - r.t0) / params.dt - 1e-9));
   std::string status = "finished", message;
   RunProgress pr;
   pr.total_steps = total;
@@ -322,7 +389,7 @@ int run_prescribed(const CaseConfig& c, const std::filesystem::path& out,
   };
   try {
     if (fc.fields_every > 0 && !control.resume)
-      output_fields(prescribed_pose(fc, 0.0));
+      output_fields(prescribed_pose(fc, r.t0));
     for (long long n = r.step; n < total; ++n) {
       if (control.stop_requested && control.stop_requested()) {
         write_checkpoint(ts);
@@ -337,7 +404,8 @@ int run_prescribed(const CaseConfig& c, const std::filesystem::path& out,
       r.step = n + 1;
       r.max_cfl = std::max(r.max_cfl, st.cfl);
       if (fc.fields_every > 0 &&
-          solver.time() >= static_cast<double>(r.field_index) * fc.fields_every - 0.5 * params.dt)
+          solver.time() - r.t0 >=
+              static_cast<double>(r.field_index) * fc.fields_every - 0.5 * params.dt)
         output_fields(pose);
       if (cv) {
         r.m_box[2] = r.m_box[1];
@@ -347,7 +415,8 @@ int run_prescribed(const CaseConfig& c, const std::filesystem::path& out,
       if (solver.steps() % fc.every == 0 || n + 1 == total)
         write_row(pose, st);
       // After this step's outputs, so that the resumed run writes the next step's.
-      if (r.step % fc.checkpoint_every == 0 && r.step < total)
+      // (and at the end: a finished run is a source for time.start_from)
+      if (r.step % fc.checkpoint_every == 0 || r.step == total)
         write_checkpoint(ts);
     }
   } catch (const DivergenceError& e) {

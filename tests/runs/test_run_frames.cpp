@@ -15,8 +15,8 @@
 #include <vtkNew.h>
 #include <vtkPolyData.h>
 #include <vtkRectilinearGrid.h>
-#include <vtkXMLRectilinearGridReader.h>
 #include <vtkXMLPolyDataReader.h>
+#include <vtkXMLRectilinearGridReader.h>
 
 using namespace wap;
 namespace fs = std::filesystem;

@@ -4,6 +4,7 @@
 #include "error.h"
 #include "file_text.h"
 #include "run.h"
+#include "run_test_cases.h"
 
 #include <filesystem>
 #include <fstream>
@@ -14,41 +15,12 @@
 #include <unistd.h>
 
 using namespace wap;
+using wap::test::kOGridCase;
+using wap::test::scratch_dir;
 using wap::test::slurp;
 namespace fs = std::filesystem;
 
 namespace {
-// The O-grid: a heaving and pitching ellipse, coarse, 0.45 time units (~480 steps).
-const char* kOGridCase = R"(
-name = "resume_ogrid"
-[flow]
-re = 1000
-solver = "ogrid"
-[body]
-shape = "ellipse"
-thickness = 0.12
-pivot = 0.25
-[ogrid]
-around = 48
-wall_spacing = 4e-3
-growth = 1.1
-far_field = 8.0
-[motion]
-kind = "harmonic"
-y_amp = 0.3
-y_freq = 0.5
-angle_amp = 0.2
-angle_freq = 0.5
-[time]
-t_end = 0.45
-cfl = 0.4
-u_max = 2.5
-[output]
-every = 3
-average_from = 0.2
-checkpoint_every = 70
-fields_every = 0.15
-)";
 
 // The Cartesian grid with a control volume, whose dM/dt needs the box's momentum at the
 // steps before the checkpoint.
@@ -97,12 +69,6 @@ nlohmann::json results(const fs::path& dir) {
     m.erase(timing); // this session's work, by nature different
   m["pressure"].erase("iterations_per_step");
   return m;
-}
-
-fs::path scratch_dir(const std::string& what) {
-  const fs::path d = fs::temp_directory_path() / (what + "_" + std::to_string(::getpid()));
-  fs::remove_all(d);
-  return d;
 }
 
 void expect_resume_is_byte_identical(const char* text, int stop_at_poll) {
