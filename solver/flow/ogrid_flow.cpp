@@ -335,18 +335,23 @@ double OGridFlow::wall_circulation_target(const Pose& pose) const {
   return T / params_.nu;
 }
 
+void OGridFlow::streamfunction_with_zero_wall(const Pose& pose) {
+  const int n = grid_.n(), m = grid_.m();
+  for (int i = 0; i < n; ++i)
+    psi_[i] = 0.0;
+  far_field_streamfunction(pose, t_, psi_);
+  for (int k = n; k < n * m; ++k)
+    psi_[k] = -grid_.h2(k) * (omega_[k] - 2.0 * pose.omega);
+  poisson_.solve(psi_);
+}
+
 void OGridFlow::start_impulsively(const Pose& pose) {
   // The flow at t = 0: no vorticity inside, potential flow round the body, the wall's
   // vorticity from Thom's formula and psi_b from the pressure condition (the wall-only
   // version of the system above).
-  const int n = grid_.n(), m = grid_.m();
+  const int n = grid_.n();
   const double Om = pose.omega;
-  for (int i = 0; i < n; ++i)
-    psi_[i] = 0.0;
-  far_field_streamfunction(pose, 0.0, psi_);
-  for (int k = n; k < n * m; ++k)
-    psi_[k] = -grid_.h2(k) * (omega_[k] - 2.0 * Om);
-  poisson_.solve(psi_);
+  streamfunction_with_zero_wall(pose);
   double S = 0.0, Q = 0.0;
   for (int i = 0; i < n; ++i) {
     omega_[i] = -wall_curvature(0.0, psi_[i + n]) / grid_.h2(i) + 2.0 * Om;
@@ -667,7 +672,6 @@ void OGridFlow::start_from(const OGridFlow& src, const Pose& pose) {
   // wall value psi_b: on src's own grid this is src's state. The wall is not solved here: the
   // wall system adds its response along each line to the interior (the implicit diffusion of
   // a step), which src's interior already holds; the first step solves it.
-  const int n = grid_.n(), m = grid_.m();
   for (int k = 0; k < grid_.nodes(); ++k) {
     Vec2 w;
     double omega = 0.0;
@@ -676,12 +680,7 @@ void OGridFlow::start_from(const OGridFlow& src, const Pose& pose) {
   t_ = src.t_;
   psi_b_ = src.psi_b_;
   pose_ = pose;
-  for (int i = 0; i < n; ++i)
-    psi_[i] = 0.0;
-  far_field_streamfunction(pose, t_, psi_);
-  for (int k = n; k < n * m; ++k)
-    psi_[k] = -grid_.h2(k) * (omega_[k] - 2.0 * pose.omega);
-  poisson_.solve(psi_);
+  streamfunction_with_zero_wall(pose);
   for (int k = 0; k < grid_.nodes(); ++k)
     psi_[k] += psi_b_ * phi_[k];
   n_ = 0;

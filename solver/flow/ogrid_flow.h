@@ -180,6 +180,8 @@ private:
   template <class Across, class Along> double advective_rhs(std::vector<double>& r) const;
   template <class Across, class Along> double flux_rhs(std::vector<double>& r) const;
   void start_impulsively(const Pose& pose);
+  // psi from the vorticity inside (omega_), zero on the wall and the far field's at t_.
+  void streamfunction_with_zero_wall(const Pose& pose);
   void far_field_streamfunction(const Pose& pose, double t, std::vector<double>& psi) const;
   double wall_circulation_target(const Pose& pose) const;
   double wall_curvature(double p0, double p1) const;

@@ -362,7 +362,6 @@ int run_prescribed(const CaseConfig& c, const std::filesystem::path& out,
        << "," << pose.velocity.x << "," << pose.velocity.y << "," << pose.omega << "," << CD << ","
        << CL << "," << CM << "," << st.cfl << "," << f.viscous_force.x / q << ","
        << f.viscous_force.y / q;
-    double CD_cv = 0, CL_cv = 0;
     if (cv) {
       // One-sided second-order difference (first order on the first two steps).
       const Vec2 dmdt = solver.steps() >= 2 ? (1.0 / (2.0 * params.dt)) *
@@ -374,9 +373,7 @@ int run_prescribed(const CaseConfig& c, const std::filesystem::path& out,
       if (shape)
         body_inertia = shape->area() * pose.acceleration_at(pose.to_lab(shape->centroid()));
       const Vec2 f_cv = -1.0 * (dmdt - body_inertia + cv->face_term(*cartesian));
-      CD_cv = f_cv.x / q;
-      CL_cv = f_cv.y / q;
-      ts << "," << CD_cv << "," << CL_cv;
+      ts << "," << f_cv.x / q << "," << f_cv.y / q;
     }
     ts << "\n";
     pr.step = solver.steps();
