@@ -203,7 +203,22 @@ void write_snapshot(const fs::path& dir, int index, const FieldSnapshot& s) {
   for (std::size_t k = 0; k < n; ++k)
     b << k << (k + 1 < n ? " " : "");
   b << "</DataArray>\n        <DataArray type=\"Int64\" Name=\"offsets\" format=\"ascii\">" << n
-    << "</DataArray>\n      </Polys>\n    </Piece>\n  </PolyData>\n</VTKFile>\n";
+    << "</DataArray>\n      </Polys>\n";
+  if (n > 0 && s.wall_pressure.size() == n && s.wall_vorticity.size() == n &&
+      s.wall_arc.size() == n) {
+    b << "      <PointData Scalars=\"p\">\n";
+    for (auto [nm, values] :
+         {std::pair<const char*, const std::vector<float>*>{"p", &s.wall_pressure},
+          {"vorticity", &s.wall_vorticity},
+          {"arc", &s.wall_arc}}) {
+      b << "        <DataArray type=\"Float32\" Name=\"" << nm << "\" format=\"ascii\">";
+      for (std::size_t k = 0; k < n; ++k)
+        b << number((*values)[k]) << (k + 1 < n ? " " : "");
+      b << "</DataArray>\n";
+    }
+    b << "      </PointData>\n";
+  }
+  b << "    </Piece>\n  </PolyData>\n</VTKFile>\n";
   write_file_atomic(dir / "body" / (std::string(name) + ".vtp"), b.str());
 }
 

@@ -30,6 +30,11 @@ struct FieldSnapshot {
   std::vector<float> p;         // empty when the solver has no pressure field (the O-grid)
   std::vector<float> mask;      // 1 inside the body, 0 in the fluid
   std::vector<Vec2> outline;    // body polygon, in the same frame as x, y
+  // O-grid runs: the wall's state at the outline's points (its wall nodes), written as the
+  // body file's point data; empty for the Cartesian solver, which has no wall nodes.
+  std::vector<float> wall_pressure;  // relative to its arc-length mean round the wall
+  std::vector<float> wall_vorticity; // the fluid's vorticity at the wall
+  std::vector<float> wall_arc;       // arc length from the trailing edge, counter-clockwise
   // Foil state for the labels (WAP runs; a generic run's body: y, angle, -CD).
   double h = 0.0, theta = 0.0, CT = 0.0;
   // Generic runs: the body's force and moment coefficients (0 for WAP runs, which have CT).

@@ -129,9 +129,15 @@ FieldSnapshot ogrid_snapshot(const OGridFlow& flow, const Shape* shape, const Po
       s.v.push_back(static_cast<float>(u.y));
       s.mask.push_back(fluid ? 0.0f : 1.0f);
     }
-  if (shape)
-    for (const Vec2& b : shape->outline(256))
-      s.outline.push_back(pose.to_lab(b));
+  // The outline is the wall's nodes, with the wall's pressure and vorticity at each (the
+  // surface distributions a reader compares with a reference or plots as C_p).
+  (void)shape;
+  for (const OGridFlow::WallPoint& wp : flow.wall_profile()) {
+    s.outline.push_back(pose.to_lab(wp.position));
+    s.wall_pressure.push_back(static_cast<float>(wp.pressure));
+    s.wall_vorticity.push_back(static_cast<float>(wp.vorticity));
+    s.wall_arc.push_back(static_cast<float>(wp.arc));
+  }
   return s;
 }
 

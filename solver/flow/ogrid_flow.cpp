@@ -733,27 +733,36 @@ void OGridFlow::solve_wall(const Implicit& op, const Pose& pose) {
   poisson_.field_rows(spectrum_, 0, m + 1, psi_.data());
 }
 
+std::vector<double> OGridFlow::wall_pressure() const {
+  const int n = grid_.n();
+  const double de = grid_.d_eta(), nu = params_.nu;
+  const Vec2 ap = unrotate(pose_.angle, pose_.acceleration);
+  // dp/deta = -h a_wall . e_eta + nu d(omega)/dxi, trapezoid from p_0 = 0 (a constant does not
+  // change the force on a closed body).
+  const auto gradient = [&](int k) {
+    const double w_xi = d0_ * omega_[k] + d1_ * omega_[k + n] + d2_ * omega_[k + 2 * n];
+    return -wall_[k].h * wall_acceleration_t(k, pose_, ap) + nu * w_xi;
+  };
+  std::vector<double> p(n, 0.0);
+  double g_prev = gradient(0);
+  for (int i = 1; i < n; ++i) {
+    const double g = gradient(i);
+    p[i] = p[i - 1] + 0.5 * de * (g_prev + g);
+    g_prev = g;
+  }
+  return p;
+}
+
 Forces OGridFlow::forces() const {
   const int n = grid_.n();
   const double de = grid_.d_eta(), nu = params_.nu, Om = pose_.omega;
+  const std::vector<double> p = wall_pressure();
   Vec2 fp, fv;
-  double moment = 0.0, p = 0.0, g_prev = 0.0;
-  const Vec2 ap = unrotate(pose_.angle, pose_.acceleration);
-  // Wall pressure from dp/deta = -h a_wall . e_eta + nu d(omega)/dxi (trapezoid, p_0 = 0; a
-  // constant does not change the force on a closed body).
-  for (int i = 0; i <= n; ++i) {
-    const int k = i % n;
-    const double h = wall_[k].h;
-    const double w_xi = d0_ * omega_[k] + d1_ * omega_[k + n] + d2_ * omega_[k + 2 * n];
-    const double g = -h * wall_acceleration_t(k, pose_, ap) + nu * w_xi;
-    if (i > 0)
-      p += 0.5 * de * (g_prev + g);
-    g_prev = g;
-    if (i == n)
-      break;
+  double moment = 0.0;
+  for (int k = 0; k < n; ++k) {
     const Vec2 X = wall_[k].position, en = wall_[k].normal, et = wall_[k].tangent;
-    const double ds = h * de;
-    const Vec2 pres = (-p * ds) * en;
+    const double ds = wall_[k].h * de;
+    const Vec2 pres = (-p[k] * ds) * en;
     const Vec2 visc = (nu * (omega_[k] - 2.0 * Om) * ds) * et;
     fp = fp + pres;
     fv = fv + visc;
@@ -765,6 +774,26 @@ Forces OGridFlow::forces() const {
   f.force = f.pressure_force + f.viscous_force;
   f.moment = moment;
   return f;
+}
+
+std::vector<OGridFlow::WallPoint> OGridFlow::wall_profile() const {
+  const int n = grid_.n();
+  const double de = grid_.d_eta();
+  const std::vector<double> p = wall_pressure();
+  double mean = 0.0, length = 0.0;
+  for (int k = 0; k < n; ++k) {
+    mean += p[k] * wall_[k].h * de;
+    length += wall_[k].h * de;
+  }
+  mean /= length;
+  std::vector<WallPoint> out(n);
+  double arc = 0.0;
+  for (int k = 0; k < n; ++k) {
+    if (k > 0)
+      arc += 0.5 * de * (wall_[k - 1].h + wall_[k].h);
+    out[k] = {wall_[k].position, arc, p[k] - mean, omega_[k]};
+  }
+  return out;
 }
 
 bool OGridFlow::sample(Vec2 X, Vec2& w, double& omega) const {

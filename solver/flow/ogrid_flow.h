@@ -144,6 +144,15 @@ public:
   // Force on the body (lab frame, density 1) and moment about the pivot, at the current time
   // and pose.
   Forces forces() const;
+  // The wall's state at each wall node, in the body frame: what forces() integrates.
+  struct WallPoint {
+    Vec2 position;          // body frame
+    double arc = 0.0;       // arc length from node 0 (the trailing edge), counter-clockwise
+    double pressure = 0.0;  // relative to its arc-length mean round the wall (the vorticity-
+                            // streamfunction form fixes the wall pressure up to a constant)
+    double vorticity = 0.0; // the fluid's (lab-frame) vorticity at the wall
+  };
+  std::vector<WallPoint> wall_profile() const;
 
   const OGrid& grid() const { return grid_; }
   const OGridFlowParams& params() const { return params_; }
@@ -187,6 +196,9 @@ private:
   double wall_curvature(double p0, double p1) const;
   // a_wall . e_eta at wall node i; ap the pivot's acceleration in body axes
   double wall_acceleration_t(int i, const Pose& pose, Vec2 ap) const;
+  // The wall pressure at the n wall nodes, 0 at node 0: the integral along the wall of
+  // dp/deta = -h a_wall . e_eta + nu d(omega)/dxi (trapezoid).
+  std::vector<double> wall_pressure() const;
 
   OGrid grid_;
   OGridFlowParams params_;

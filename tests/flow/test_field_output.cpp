@@ -76,6 +76,24 @@ TEST(FieldOutput, VtkReadsBackEveryArray) {
   EXPECT_EQ(b->GetOutput()->GetNumberOfPoints(), 3);
   EXPECT_EQ(b->GetOutput()->GetNumberOfPolys(), 1);
   EXPECT_DOUBLE_EQ(b->GetOutput()->GetFieldData()->GetArray("CT")->GetTuple1(0), 0.42);
+  EXPECT_EQ(b->GetOutput()->GetPointData()->GetNumberOfArrays(), 0); // no wall data given
+  // With the wall's data (O-grid runs) the body file carries it at its points.
+  s.wall_pressure = {0.5f, -0.25f, 0.125f};
+  s.wall_vorticity = {10.0f, -20.0f, 3.5f};
+  s.wall_arc = {0.0f, 1.0f, 1.75f};
+  write_snapshot(dir, 4, s);
+  vtkNew<vtkXMLPolyDataReader> bw;
+  bw->SetFileName((dir / "body" / "000004.vtp").c_str());
+  bw->Update();
+  const char* wall_names[] = {"p", "vorticity", "arc"};
+  const std::vector<float>* wall_data[] = {&s.wall_pressure, &s.wall_vorticity, &s.wall_arc};
+  for (int a = 0; a < 3; ++a) {
+    vtkDataArray* c = bw->GetOutput()->GetPointData()->GetArray(wall_names[a]);
+    ASSERT_NE(c, nullptr) << wall_names[a];
+    ASSERT_EQ(c->GetNumberOfTuples(), 3);
+    for (int k = 0; k < 3; ++k)
+      EXPECT_FLOAT_EQ(static_cast<float>(c->GetTuple1(k)), (*wall_data[a])[k]) << wall_names[a];
+  }
   write_pvd(dir / "fields.pvd", {{0.5, "fields/000000.vtr"}, {1.25, "fields/000003.vtr"}});
   const auto e = read_pvd(dir / "fields.pvd");
   ASSERT_EQ(e.size(), 2u);

@@ -396,7 +396,89 @@ TEST(OGridFlow, SnapshotSamplesTheLabFrameFlow) {
   EXPECT_NEAR(s.v[0], 0.0, 0.1);
   for (float w : s.vorticity)
     ASSERT_TRUE(std::isfinite(w));
-  EXPECT_EQ(s.outline.size(), 256u);
+  // the outline is the wall's nodes (on the ellipse), with the wall's data at each
+  const std::size_t n = static_cast<std::size_t>(f.grid().n());
+  EXPECT_EQ(s.outline.size(), n);
+  EXPECT_EQ(s.wall_pressure.size(), n);
+  EXPECT_EQ(s.wall_vorticity.size(), n);
+  EXPECT_EQ(s.wall_arc.size(), n);
+  for (std::size_t k = 0; k < n; ++k) {
+    const Vec2 X = Placement(pose).to_body(s.outline[k]);
+    EXPECT_NEAR(std::pow((X.x - 0.4) / 0.5, 2) + std::pow(X.y / 0.04, 2), 1.0, 1e-9) << k;
+  }
+}
+
+// The wall profile is what forces() integrates. Accelerated from rest across its chord, an
+// ellipse x = a cos(eta), y = b sin(eta) has the surface potential -V a sin(eta) (the added
+// mass pi a^2 follows from it), so before the wake forms the wall pressure is
+// p = -d(phi)/dt = a dV/dt sin(eta), already with a zero mean (at t = 0.04, as the added-mass
+// test above: the wall's vortex sheet has formed, and V = 0.04 is still small).
+TEST(OGridFlow, WallProfileIsThePressureTheForcesIntegrate) {
+  const OGridSpec spec = coarse_spec();
+  const double a = spec.a, b = spec.b;
+  double perimeter = 0.0; // of a fine polygon
+  for (int k = 0; k < 100000; ++k) {
+    const double e0 = 2 * pi * k / 100000, e1 = 2 * pi * (k + 1) / 100000;
+    perimeter += std::hypot(a * (std::cos(e1) - std::cos(e0)), b * (std::sin(e1) - std::sin(e0)));
+  }
+  OGridFlowParams p;
+  p.nu = 1e-4;
+  p.freestream = [](double) { return Vec2{0, 0}; };
+  p.dt = 2e-4;
+  p.max_cfl = 5;
+  const auto accelerated = [](double t) {
+    Pose q;
+    q.position = {0, 0.5 * t * t};
+    q.velocity = {0, t};
+    q.acceleration = {0, 1};
+    return q;
+  };
+  OGridFlow f(spec, p, accelerated(0));
+  while (f.time() < 0.04 - 1e-12)
+    f.step(accelerated(f.time() + p.dt));
+  const auto wall = f.wall_profile();
+  const int n = f.grid().n();
+  ASSERT_EQ(static_cast<int>(wall.size()), n);
+  // node k at eta = 2 pi k / n: node 0 the trailing edge, n / 2 the nose
+  EXPECT_NEAR(wall[0].position.x, spec.centre.x + a, 1e-9);
+  EXPECT_NEAR(wall[n / 2].position.x, spec.centre.x - a, 1e-9);
+  // (away from the two tips, where the flow round the edge is already fast: |u|^2 / 2 is
+  // 0.07 there at t = 0.04, where it is 1e-3 elsewhere)
+  double worst = 0.0;
+  for (int k = 0; k < n; ++k)
+    if (std::abs(std::sin(2 * pi * k / n)) >= 0.5)
+      worst = std::max(worst, std::abs(wall[k].pressure - a * std::sin(2 * pi * k / n)));
+  EXPECT_LT(worst, 0.03 * a);
+  EXPECT_EQ(wall[n / 4].vorticity, f.vorticity()[n / 4]);
+  // The arc goes round the ellipse.
+  EXPECT_NEAR(wall[n - 1].arc + (wall[1].arc - wall[0].arc), perimeter, 1e-6 * perimeter);
+  // Heaving and pitching, with the flow: the pressure's mean is zero, and the profile's
+  // pressure over the ellipse's own normals and the arc's spacing is forces()'s pressure force.
+  OGridFlowParams q;
+  q.nu = 1e-4;
+  q.dt = ogrid_stable_dt(OGrid(spec), q.nu, 2.0, 0.2);
+  OGridFlow g(spec, q, heave_pitch(0));
+  while (g.time() < 0.3)
+    g.step(heave_pitch(g.time() + q.dt));
+  const auto w = g.wall_profile();
+  Vec2 force;
+  double mean = 0.0, largest = 0.0;
+  for (int k = 0; k < n; ++k) {
+    const double next = k + 1 == n ? perimeter : w[k + 1].arc;
+    const double prev = k == 0 ? w[n - 1].arc - perimeter : w[k - 1].arc;
+    const double ds = 0.5 * (next - prev);
+    const Vec2 X = w[k].position;
+    const Vec2 normal{(X.x - spec.centre.x) / (a * a), (X.y - spec.centre.y) / (b * b)};
+    force = force + (-w[k].pressure * ds / std::hypot(normal.x, normal.y)) * normal;
+    mean += w[k].pressure * ds / perimeter;
+    largest = std::max(largest, std::abs(w[k].pressure));
+  }
+  EXPECT_NEAR(mean, 0.0, 2e-3 * largest);
+  const Vec2 lab = Placement(g.pose()).rotate(force), F = g.forces().pressure_force;
+  const double scale = std::hypot(F.x, F.y);
+  EXPECT_GT(scale, 0.1);
+  EXPECT_NEAR(lab.x, F.x, 0.01 * scale);
+  EXPECT_NEAR(lab.y, F.y, 0.01 * scale);
 }
 
 // The shipped replay case as a generic run (motion table, run.cpp's O-grid path, wap
