@@ -1,0 +1,273 @@
+#!/usr/bin/env python3
+"""The flow at the foil's nose in the body frame, wap runs beside OpenFOAM cases, at given times:
+the figures of docs/validation.md that show where a leading-edge vortex is and what the wall
+feels under it.
+
+  fields: vorticity near the nose (one row per time, one column per solution), from wap's field
+          files (fields/*.vtr, lab frame; the crop box and `ogrid.sample_dx` of the case must
+          hold the nose at those times) and OpenFOAM's cell values;
+  wall:   the wall pressure (each solution's own arc-length mean taken off: wap's vorticity-
+          streamfunction solver has the wall pressure up to a constant) and the wall vorticity
+          against the body-frame x, lower and upper side, from wap's body files (O-grid runs:
+          body/*.vtp point data p, vorticity) and OpenFOAM's foil patch (p of the wall cells,
+          the vorticity's patch value).
+
+Body frame: pivot at the origin, chord along +x, the nose at x = -pivot. The pose at t is read
+from the motion table (t x y angle rows, as cases/validation/replay_ss2_r1_f5_motion.txt): wap's
+lab frame has the pivot at (x, y) of the table; OpenFOAM's, from the peers' make_replay_case.py,
+at (x + pivot, y).
+
+OpenFOAM cases need ascii fields with the cell centres and the vorticity at each time, made by
+(in the case, with system/controlDict's writeFormat set to ascii):
+  foamFormatConvert -time T1,T2; postProcess -func vorticity -time T1,T2;
+  postProcess -func writeCellCentres -time T1,T2
+
+Usage:
+  compare_nose_flow.py fields OUT.png T1,T2 --of LABEL=CASE ... --wap LABEL=RUN ... [--motion M]
+  compare_nose_flow.py wall OUT.png T1,T2 --of LABEL=CASE ... --wap LABEL=RUN ...
+  compare_nose_flow.py circulation T1,T2 --of LABEL=CASE ... --wap LABEL=RUN ... [--box x0,x1,y0,y1]
+The last prints the positive and negative circulation, the peak vorticity and the enstrophy in
+a body-frame box outside the foil (for fields sampled finely enough to resolve the wall's layer).
+Needs numpy, matplotlib and VTK's Python module (Debian: python3-vtk9).
+"""
+import argparse
+import os
+import re
+import xml.etree.ElementTree as ET
+
+import numpy as np
+
+DEFAULT_MOTION = os.path.join(os.path.dirname(os.path.abspath(__file__)), '..', 'cases',
+                              'validation', 'replay_ss2_r1_f5_motion.txt')
+PIVOT, A, B = 0.1, 0.5, 0.04  # the shipped foil: pivot 0.1 C behind the nose, 25:2 ellipse
+SPAN = 0.1                    # the OpenFOAM mesh's depth
+
+
+class Motion:
+    def __init__(self, path):
+        rows = [l.split() for l in open(path) if l.strip() and not l.startswith('#')]
+        d = np.array([[float(v) for v in r] for r in rows if not r[0].isalpha()])
+        self.t, self.x, self.y, self.angle = d[:, 0], d[:, 1], d[:, 2], d[:, 3]
+
+    def to_body(self, X, Y, t, pivot_shift):
+        px = np.interp(t, self.t, self.x) + pivot_shift
+        py = np.interp(t, self.t, self.y)
+        th = np.interp(t, self.t, self.angle)
+        c, s = np.cos(th), np.sin(th)
+        dx, dy = X - px, Y - py
+        return c * dx + s * dy, -s * dx + c * dy
+
+
+def foam_list(text, start):
+    """The nonuniform List after `start` in an ascii OpenFOAM field: (n,) or (n, 3)."""
+    m = re.compile(r'List<\w+>\s*\n?(\d+)\s*\n\(\n').search(text, start)
+    if not m:
+        raise ValueError('no nonuniform list (is the field ascii? see foamFormatConvert)')
+    n = int(m.group(1))
+    lines = text[m.end():].split('\n', n)[:n]
+    if lines[0].startswith('('):
+        return np.array([[float(v) for v in l.strip('()').split()] for l in lines])
+    return np.array([float(l) for l in lines])
+
+
+def foam_internal(path):
+    text = open(path).read()
+    m = re.search(r'^(internalField|value)\s', text, re.M)
+    return foam_list(text, m.start())
+
+
+def foam_patch(path, patch='foil'):
+    text = open(path).read()
+    return foam_list(text, text.index('\n    ' + patch + '\n'))
+
+
+def time_dir(case, t):
+    for name in ('%g' % t, '%.1f' % t, '%s' % t):
+        if os.path.isdir(os.path.join(case, name)):
+            return os.path.join(case, name)
+    raise FileNotFoundError('%s has no time folder %g' % (case, t))
+
+
+def foam_cells(case, t, motion):
+    d = time_dir(case, t)
+    C = foam_internal(os.path.join(d, 'C'))
+    w = foam_internal(os.path.join(d, 'vorticity'))[:, 2]
+    area = foam_internal(os.path.join(d, 'V0')) / SPAN
+    bx, by = motion.to_body(C[:, 0], C[:, 1], t, PIVOT)
+    return bx, by, w, area, t
+
+
+def foam_wall(case, t, motion):
+    d = time_dir(case, t)
+    Cf = foam_patch(os.path.join(d, 'C'))
+    w = foam_patch(os.path.join(d, 'vorticity'))[:, 2]
+    p = foam_internal(os.path.join(d, 'p'))
+    bnd = open(os.path.join(case, 'constant', 'polyMesh', 'boundary')).read()
+    k = bnd.index('foil')
+    nf = int(re.search(r'nFaces\s+(\d+)', bnd[k:]).group(1))
+    sf = int(re.search(r'startFace\s+(\d+)', bnd[k:]).group(1))
+    own = open(os.path.join(case, 'constant', 'polyMesh', 'owner')).read()
+    m = re.search(r'\n(\d+)\s*\n\(\n', own)
+    cells = np.array(own[m.end():].split()[sf:sf + nf], dtype=int)
+    bx, by = motion.to_body(Cf[:, 0], Cf[:, 1], t, PIVOT)
+    order = np.argsort(np.arctan2(by, bx - (A - PIVOT)))
+    bx, by, p, w = bx[order], by[order], p[cells][order], w[order]
+    seg = np.hypot(np.diff(np.r_[bx, bx[0]]), np.diff(np.r_[by, by[0]]))
+    ds = 0.5 * (seg + np.r_[seg[-1], seg[:-1]])
+    return bx, by, p - np.sum(p * ds) / np.sum(ds), w, t
+
+
+def wap_file(run, t, kind):
+    root = ET.parse(os.path.join(run, kind + '.pvd')).getroot()
+    best = min(root.iter('DataSet'), key=lambda e: abs(float(e.get('timestep')) - t))
+    return float(best.get('timestep')), os.path.join(run, best.get('file'))
+
+
+def wap_cells(run, t, motion):
+    import vtk
+    from vtk.util.numpy_support import vtk_to_numpy
+    shown, path = wap_file(run, t, 'fields')
+    r = vtk.vtkXMLRectilinearGridReader()
+    r.SetFileName(path)
+    r.Update()
+    g = r.GetOutput()
+    x = vtk_to_numpy(g.GetXCoordinates())
+    y = vtk_to_numpy(g.GetYCoordinates())
+    w = vtk_to_numpy(g.GetPointData().GetArray('vorticity')).reshape(len(y), len(x))
+    mask = vtk_to_numpy(g.GetPointData().GetArray('body_mask')).reshape(len(y), len(x))
+    X, Y = np.meshgrid(x, y)
+    bx, by = motion.to_body(X, Y, shown, 0.0)
+    area = np.full(X.shape, (x[1] - x[0]) * (y[1] - y[0]))
+    return bx, by, np.where(mask > 0.5, np.nan, w), area, shown
+
+
+def wap_wall(run, t, motion):
+    import vtk
+    from vtk.util.numpy_support import vtk_to_numpy
+    shown, path = wap_file(run, t, 'body')
+    r = vtk.vtkXMLPolyDataReader()
+    r.SetFileName(path)
+    r.Update()
+    g = r.GetOutput()
+    if g.GetPointData().GetArray('p') is None:
+        raise SystemExit('%s has no wall data (an O-grid run of this version writes it)' % path)
+    P = vtk_to_numpy(g.GetPoints().GetData())
+    p = vtk_to_numpy(g.GetPointData().GetArray('p'))
+    w = vtk_to_numpy(g.GetPointData().GetArray('vorticity'))
+    bx, by = motion.to_body(P[:, 0], P[:, 1], shown, 0.0)
+    return bx, by, p, w, shown
+
+
+def solutions(args):
+    out = [(l, c, 'of') for l, c in (s.split('=', 1) for s in args.of)]
+    return out + [(l, c, 'wap') for l, c in (s.split('=', 1) for s in args.wap)]
+
+
+def outside_foil(bx, by):
+    return ((bx - (A - PIVOT)) / A) ** 2 + (by / B) ** 2 > 1.0
+
+
+def plot_fields(args, motion, times):
+    import matplotlib
+    matplotlib.use('Agg')
+    import matplotlib.pyplot as plt
+    x0, x1, y0, y1 = args.box
+    cols = solutions(args)
+    fig, axes = plt.subplots(len(times), len(cols), figsize=(3.6 * len(cols), 2.6 * len(times)),
+                             squeeze=False)
+    s = np.linspace(0, 2 * np.pi, 400)
+    vmax = args.vmax
+    for r, t in enumerate(times):
+        for c, (label, path, kind) in enumerate(cols):
+            ax = axes[r][c]
+            if kind == 'of':
+                bx, by, w, _, shown = foam_cells(path, t, motion)
+                k = (bx > x0 - 0.02) & (bx < x1 + 0.02) & (by > y0 - 0.02) & (by < y1 + 0.02)
+                ax.tricontourf(bx[k], by[k], np.clip(w[k], -vmax, vmax), cmap='RdBu_r',
+                               levels=np.linspace(-vmax, vmax, 41), extend='both')
+            else:
+                bx, by, w, _, shown = wap_cells(path, t, motion)
+                ax.pcolormesh(bx, by, np.clip(w, -vmax, vmax), cmap='RdBu_r', vmin=-vmax,
+                              vmax=vmax, shading='auto')
+            ax.fill(A - PIVOT + A * np.cos(s), B * np.sin(s), color='0.6')
+            ax.set_xlim(x0, x1)
+            ax.set_ylim(y0, y1)
+            ax.set_aspect('equal')
+            ax.set_title('%s, t = %.3f' % (label, shown), fontsize=9)
+            ax.tick_params(labelsize=7)
+    fig.suptitle('vorticity at the nose, body frame (colour range +-%g)' % vmax, fontsize=10)
+    fig.tight_layout()
+    fig.savefig(args.out, dpi=110)
+    print('wrote', args.out)
+
+
+def plot_wall(args, motion, times):
+    import matplotlib
+    matplotlib.use('Agg')
+    import matplotlib.pyplot as plt
+    fig, axes = plt.subplots(2 * len(times), 2, figsize=(12, 4.2 * len(times)), squeeze=False)
+    for r, t in enumerate(times):
+        for label, path, kind in solutions(args):
+            bx, by, p, w, shown = (foam_wall if kind == 'of' else wap_wall)(path, t, motion)
+            for side, sel in ((0, by < 0), (1, by >= 0)):
+                k = sel & (bx < args.box[1])
+                o = np.argsort(bx[k])
+                axes[2 * r][side].plot(bx[k][o], p[k][o], lw=1, label='%s (%.3f)' % (label, shown))
+                axes[2 * r + 1][side].plot(bx[k][o], w[k][o], lw=1, label=label)
+        for side, name in ((0, 'lower'), (1, 'upper')):
+            axes[2 * r][side].set_title('t = %g: wall pressure (its mean off), %s side' % (t, name),
+                                        fontsize=9)
+            axes[2 * r + 1][side].set_title('t = %g: wall vorticity, %s side' % (t, name),
+                                            fontsize=9)
+            axes[2 * r + 1][side].set_ylim(-args.wall_vmax, args.wall_vmax)
+            for q in (0, 1):
+                axes[2 * r + q][side].grid(alpha=0.3)
+                axes[2 * r + q][side].set_xlabel('x, body frame (nose at -%g)' % PIVOT)
+        axes[2 * r][0].legend(fontsize=7)
+    fig.tight_layout()
+    fig.savefig(args.out, dpi=100)
+    print('wrote', args.out)
+
+
+def circulation(args, motion, times):
+    x0, x1, y0, y1 = args.box
+    print('box x %g..%g, y %g..%g (body frame)' % (x0, x1, y0, y1))
+    for t in times:
+        for label, path, kind in solutions(args):
+            bx, by, w, area, shown = (foam_cells if kind == 'of' else wap_cells)(path, t, motion)
+            bx, by, w, area = bx.ravel(), by.ravel(), w.ravel(), area.ravel()
+            k = (bx > x0) & (bx < x1) & (by > y0) & (by < y1) & np.isfinite(w) & outside_foil(bx, by)
+            wk, ak = w[k], area[k]
+            print('t %.3f %-16s Gamma+ %7.4f  Gamma- %7.4f  max |w| %6.0f  enstrophy %7.2f' %
+                  (shown, label, np.sum(np.maximum(wk, 0) * ak), np.sum(np.minimum(wk, 0) * ak),
+                   np.max(np.abs(wk)), np.sum(wk * wk * ak)))
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.split('\n')[0])
+    ap.add_argument('what', choices=['fields', 'wall', 'circulation'])
+    ap.add_argument('rest', nargs='+', help='[OUT.png] T1,T2,...')
+    ap.add_argument('--of', action='append', default=[], metavar='LABEL=CASE')
+    ap.add_argument('--wap', action='append', default=[], metavar='LABEL=RUN')
+    ap.add_argument('--motion', default=DEFAULT_MOTION)
+    ap.add_argument('--box', default='-0.15,0.35,-0.2,0.1', help='x0,x1,y0,y1 (body frame)')
+    ap.add_argument('--vmax', type=float, default=80.0)
+    ap.add_argument('--wall-vmax', type=float, default=400.0)
+    args = ap.parse_args()
+    args.box = [float(v) for v in args.box.split(',')]
+    if args.what == 'circulation':
+        if len(args.rest) != 1:
+            ap.error('circulation takes the times only')
+        times_text = args.rest[0]
+    else:
+        if len(args.rest) != 2:
+            ap.error('%s takes OUT.png and the times' % args.what)
+        args.out, times_text = args.rest
+    times = [float(v) for v in times_text.split(',')]
+    motion = Motion(args.motion)
+    {'fields': plot_fields, 'wall': plot_wall, 'circulation': circulation}[args.what](
+        args, motion, times)
+
+
+if __name__ == '__main__':
+    main()
