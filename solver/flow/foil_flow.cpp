@@ -57,8 +57,9 @@ public:
   double time() const override { return flow_.time(); }
   long long steps() const override { return flow_.steps(); }
   long long cells() const override { return flow_.grid().nodes(); }
-  FieldSnapshot snapshot(const Shape* shape, const Pose& pose, const CropBox& crop) const override {
-    return ogrid_snapshot(flow_, shape, pose, crop, sample_dx_);
+  // (the shape is not needed: the O-grid's wall nodes are the outline)
+  FieldSnapshot snapshot(const Shape*, const Pose& pose, const CropBox& crop) const override {
+    return ogrid_snapshot(flow_, pose, crop, sample_dx_);
   }
   void save(std::vector<double>& out) const override { flow_.save(out); }
   void load(const std::vector<double>& in) override { flow_.load(in); }
@@ -82,8 +83,8 @@ std::unique_ptr<FoilFlow> make_ogrid_flow(const OGridSpec& spec, OGridFlowParams
   return std::make_unique<BodyFittedFlow>(spec, std::move(params), initial, sample_dx);
 }
 
-FieldSnapshot ogrid_snapshot(const OGridFlow& flow, const Shape* shape, const Pose& pose,
-                             const CropBox& crop, double dx) {
+FieldSnapshot ogrid_snapshot(const OGridFlow& flow, const Pose& pose, const CropBox& crop,
+                             double dx) {
   FieldSnapshot s;
   s.t = flow.time();
   // The crop box, clipped to the far field, on a uniform grid.
@@ -131,7 +132,6 @@ FieldSnapshot ogrid_snapshot(const OGridFlow& flow, const Shape* shape, const Po
     }
   // The outline is the wall's nodes, with the wall's pressure and vorticity at each (the
   // surface distributions a reader compares with a reference or plots as C_p).
-  (void)shape;
   for (const OGridFlow::WallPoint& wp : flow.wall_profile()) {
     s.outline.push_back(pose.to_lab(wp.position));
     s.wall_pressure.push_back(static_cast<float>(wp.pressure));

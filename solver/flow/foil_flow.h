@@ -53,8 +53,9 @@ std::unique_ptr<FoilFlow> make_ogrid_flow(const OGridSpec& spec, OGridFlowParams
                                           const Pose& initial, double sample_dx);
 
 // A snapshot of an O-grid flow on a uniform lab-frame grid over `crop` (lab velocity, the
-// vorticity, mask 1 inside the body, all at the points; no pressure field: p is empty).
-FieldSnapshot ogrid_snapshot(const OGridFlow& flow, const Shape* shape, const Pose& pose,
-                             const CropBox& crop, double dx);
+// vorticity, mask 1 inside the body, all at the points; no pressure field: p is empty), with the
+// wall's nodes as the outline and the wall's pressure and vorticity at them.
+FieldSnapshot ogrid_snapshot(const OGridFlow& flow, const Pose& pose, const CropBox& crop,
+                             double dx);
 
 } // namespace wap

@@ -377,7 +377,7 @@ TEST(OGridFlow, SnapshotSamplesTheLabFrameFlow) {
   for (int k = 0; k < 20; ++k)
     f.step(pose);
   const auto shape = make_ellipse(0.5, 0.04, {0.4, 0.0});
-  const FieldSnapshot s = ogrid_snapshot(f, shape.get(), pose, {-1.0, 3.0, -1.5, 1.5}, 0.02);
+  const FieldSnapshot s = ogrid_snapshot(f, pose, {-1.0, 3.0, -1.5, 1.5}, 0.02);
   ASSERT_EQ(s.x.size(), 201u);
   ASSERT_EQ(s.y.size(), 151u);
   ASSERT_EQ(s.u.size(), 201u * 151u);
