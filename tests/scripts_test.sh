@@ -167,4 +167,63 @@ PY
 else
   echo "skip plot_histories figure (no numpy/matplotlib)"
 fi
+# compare_nose_flow.py on a synthetic OpenFOAM case: lab-frame cells 0.01 apart, the foil's pose
+# (pivot at x + 0.1, heave 0.3, pitch 0.2 rad) from a motion table, vorticity 5 in the body-frame
+# box [0.1, 0.3] x [-0.2, -0.1] and -3 in [-0.05, 0.05] x [0.1, 0.2]: in a body-frame box round
+# the first, Gamma+ = 5 x its cells' area (0.1 to the cells' rounding) and Gamma- = 0; a box
+# round both sees both, and one beside them neither.
+if python3 -c "import numpy" 2>/dev/null; then
+  python3 - "$tmp/nose" <<'PY'
+import math, os, sys
+d = sys.argv[1]
+os.makedirs(d + '/1')
+with open(d + '/motion.txt', 'w') as f:
+    f.write('# synthetic\nt x y angle\n0 0 0.3 0.2\n2 0 0.3 0.2\n')
+c, s = math.cos(0.2), math.sin(0.2)
+cells, vort = [], []
+for j in range(200):
+    for i in range(200):
+        x, y = -0.5 + 0.01 * i, -0.7 + 0.01 * j
+        bx, by = c * (x - 0.1) + s * (y - 0.3), -s * (x - 0.1) + c * (y - 0.3)
+        w = 5.0 if 0.1 < bx < 0.3 and -0.2 < by < -0.1 else (
+            -3.0 if -0.05 < bx < 0.05 and 0.1 < by < 0.2 else 0.0)
+        cells.append((x, y))
+        vort.append(w)
+def write(name, values):
+    with open('%s/1/%s' % (d, name), 'w') as f:
+        f.write('FoamFile\n{\n    format ascii;\n}\ninternalField   nonuniform List<%s> \n%d\n(\n'
+                % ('vector' if isinstance(values[0], tuple) else 'scalar', len(values)))
+        for v in values:
+            f.write('(%r %r %r)\n' % v if isinstance(v, tuple) else '%r\n' % v)
+        f.write(')\n;\n')
+write('C', [(x, y, 0.05) for x, y in cells])
+write('vorticity', [(0.0, 0.0, w) for w in vort])
+write('V0', [1e-5] * len(cells))
+n5 = sum(1 for w in vort if w > 0)
+open(d + '/expected', 'w').write('%r %r\n' % (5e-4 * n5, -3e-4 * sum(1 for w in vort if w < 0)))
+PY
+  n="$src/scripts/compare_nose_flow.py"
+  python3 "$n" circulation 1 --of "syn=$tmp/nose" --motion "$tmp/nose/motion.txt" --box=0.08,0.32,-0.22,-0.08 > "$tmp/c1.txt" &&
+    python3 "$n" circulation 1 --of "syn=$tmp/nose" --motion "$tmp/nose/motion.txt" --box=-0.1,0.35,-0.25,0.25 > "$tmp/c2.txt" &&
+    python3 "$n" circulation 1 --of "syn=$tmp/nose" --motion "$tmp/nose/motion.txt" --box=0.35,0.6,-0.3,-0.05 > "$tmp/c3.txt"
+  check "compare_nose_flow circulation exit 0" $?
+  python3 - "$tmp" <<'PY'
+import sys
+d = sys.argv[1]
+plus, minus = (float(v) for v in open(d + '/nose/expected').read().split())
+def read(name):
+    line = [l for l in open(d + '/' + name) if l.startswith('t ')][0].split()
+    return float(line[line.index('Gamma+') + 1]), float(line[line.index('Gamma-') + 1])
+g1, g2, g3 = read('c1.txt'), read('c2.txt'), read('c3.txt')
+ok = abs(plus - 0.1) < 0.01 and abs(g1[0] - plus) < 1e-3 and g1[1] == 0.0
+ok = ok and abs(g2[0] - plus) < 1e-3 and abs(g2[1] - minus) < 1e-3 and minus < -0.02
+ok = ok and g3 == (0.0, 0.0)
+print(plus, minus, g1, g2, g3)
+sys.exit(0 if ok else 1)
+PY
+  check "compare_nose_flow: circulation of body-frame blobs through the pose and the pivot shift" $?
+else
+  echo "skip compare_nose_flow (no numpy)"
+fi
+
 exit $fail
