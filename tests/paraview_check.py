@@ -7,6 +7,7 @@ import re
 import shutil
 import subprocess
 import sys
+import time
 
 from paraview.simple import PVDReader, StreamTracer
 
@@ -59,6 +60,19 @@ for t in times:
 check(not failures, "every time step: arrays %s, finite ranges, the body in the box" % want)
 print("  last step: |velocity| max %.3f, vorticity [%.1f, %.1f]" % (speed, w[0], w[1]))
 
+if kind == "ogrid":
+    # the body files carry the wall's pressure, vorticity and arc length at its nodes
+    body = PVDReader(FileName=os.path.join(run, "body.pvd"))
+    bd = output_at(body, times[-1])
+    bp = bd.GetPointData()
+    have = [bp.GetArrayName(i) for i in range(bp.GetNumberOfArrays())]
+    ok = all(n in have for n in ("p", "vorticity", "arc"))
+    if ok:
+        arc = bp.GetArray("arc").GetRange()
+        ok = bp.GetArray("p").GetNumberOfTuples() == bd.GetNumberOfPoints() and arc[0] == 0.0 \
+            and 1.9 < arc[1] < 2.1  # round the 25:2 ellipse of chord 1 (perimeter 2.02)
+    check(ok, "the body's wall arrays %s at its %d points" % (have, bd.GetNumberOfPoints()))
+
 # Stream Tracer on the velocity vector, seeded on a vertical line upstream of the body.
 bounds = data.GetBounds()
 tracer = StreamTracer(Input=fields, SeedType="Line")
@@ -89,10 +103,14 @@ if os.path.exists(view):
     if not os.environ.get("DISPLAY") and shutil.which("xvfb-run"):
         cmd = ["xvfb-run", "-a", "-s", "-screen 0 1280x1024x24"] + cmd
     r = subprocess.run(cmd, capture_output=True, text=True)
-    if r.returncode != 0 and "bad X server connection" in r.stderr:
-        # the virtual X server refused a connection (seen under load, one call in a few):
-        # an environment fault, not the script's; said, and tried once more
-        print("note  the X server refused pvpython's connection; trying once more")
+    for attempt in range(2, 5):
+        if r.returncode == 0 or "bad X server connection" not in r.stderr:
+            break
+        # the virtual X server refused a connection (seen under load, one call in a few, and
+        # twice in a row once beside two long runs): an environment fault, not the script's;
+        # said, and tried again after a pause, up to four times in all
+        print("note  the X server refused pvpython's connection; try %d of 4" % attempt)
+        time.sleep(2.0 * (attempt - 1))
         r = subprocess.run(cmd, capture_output=True, text=True)
     check(r.returncode == 0 and os.path.exists(shot),
           "view.py --screenshot %s (rc %d)" % (shot, r.returncode))
