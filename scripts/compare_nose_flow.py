@@ -33,6 +33,7 @@ Needs numpy, matplotlib and VTK's Python module (Debian: python3-vtk9).
 import argparse
 import os
 import re
+import sys
 import xml.etree.ElementTree as ET
 
 import numpy as np
@@ -124,21 +125,14 @@ def wap_file(run, t, kind):
 
 
 def wap_cells(run, t, motion):
-    import vtk
-    from vtk.util.numpy_support import vtk_to_numpy
+    sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+    from vortex_track import read_field  # (imports VTK: only wap runs need it)
     shown, path = wap_file(run, t, 'fields')
-    r = vtk.vtkXMLRectilinearGridReader()
-    r.SetFileName(path)
-    r.Update()
-    g = r.GetOutput()
-    x = vtk_to_numpy(g.GetXCoordinates())
-    y = vtk_to_numpy(g.GetYCoordinates())
-    w = vtk_to_numpy(g.GetPointData().GetArray('vorticity')).reshape(len(y), len(x))
-    mask = vtk_to_numpy(g.GetPointData().GetArray('body_mask')).reshape(len(y), len(x))
+    x, y, w, inside = read_field(path)
     X, Y = np.meshgrid(x, y)
     bx, by = motion.to_body(X, Y, shown, 0.0)
     area = np.full(X.shape, (x[1] - x[0]) * (y[1] - y[0]))
-    return bx, by, np.where(mask > 0.5, np.nan, w), area, shown
+    return bx, by, np.where(inside, np.nan, w), area, shown
 
 
 def wap_wall(run, t, motion):
