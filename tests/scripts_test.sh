@@ -136,6 +136,39 @@ check "pitch amplitude of 0.3 sin: 0.3 by the paper's, the oscillations' and the
 python3 "$src/scripts/pitch_amplitude_readings.py" "$tmp/nothing" > /dev/null 2>&1
 [ $? -ne 0 ]; check "pitch_amplitude_readings: a missing run is an error" $?
 
+
+# grid_convergence.py: three runs at the O-grid's 256, 384 and 512 round node counts (unequal
+# refinement ratios) whose C_T follows 0.1 + 0.5 h^1.7 exactly (h = N^-1/2) and whose theta0
+# alternates (oscillatory): the observed order 1.7 and the limit 0.1 must come back, theta0
+# must be called oscillatory, and the last C_T change judged against the 3 % tolerance.
+python3 - "$tmp/gc" <<'PY'
+import json, os, sys
+for i, (n, th) in enumerate([(64768, 0.30), (125568, 0.33), (207872, 0.32)]):
+    d = '%s/g%d' % (sys.argv[1], i); os.makedirs(d)
+    json.dump({'status': 'finished', 'cells': n, 'CT_mean': 0.1 + 0.5 * n ** -0.85,
+               'theta0': th}, open(d + '/metrics.json', 'w'))
+PY
+python3 "$src/scripts/grid_convergence.py" --json "$tmp/gc/g2" "$tmp/gc/g0" "$tmp/gc/g1" > "$tmp/gc.json"
+check "grid_convergence exit 0" $?
+python3 - "$tmp/gc.json" <<'PY'
+import json, sys
+r = json.load(open(sys.argv[1]))
+ct, th = r['quantities']['CT_mean'], r['quantities']['theta0']
+c = ct['celik']
+first = 0.1 + 0.5 * 125568 ** -0.85
+ok = [g['cells'] for g in r['grids']] == [64768, 125568, 207872] \
+    and abs(c['p'] - 1.7) < 1e-6 and abs(c['extrapolated'] - 0.1) < 1e-9 \
+    and abs(ct['changes'][1] - ((0.1 + 0.5 * 207872 ** -0.85) / first - 1)) < 1e-12 \
+    and ct['last_change_within'] == (abs(ct['changes'][1]) < 0.03) \
+    and th['celik']['kind'] == 'oscillatory' and 'p' not in th['celik'] \
+    and th['last_change_within'] is False
+sys.exit(0 if ok else (print(r) or 1))
+PY
+check "grid_convergence: order 1.7 and the limit of an exact sequence; an oscillating one named" $?
+python3 "$src/scripts/grid_convergence.py" "$tmp/gc/g0" "$tmp/gc/g0" > /dev/null 2>&1
+[ $? -ne 0 ]; check "grid_convergence: two runs of the same resolution are an error" $?
+python3 "$src/scripts/grid_convergence.py" --tol CT_mean=3 "$tmp/gc/g0" "$tmp/gc/g1" > /dev/null 2>&1
+[ $? -ne 0 ]; check "grid_convergence: a tolerance outside (0, 1) is an error" $?
 # plot_histories.py: a reference CSV with C_M = sin t and a run with C_D = -0.5 (C_T = 0.5); the
 # printed window statistics are checked (rms of sin over two whole periods, 2001 samples:
 # 0.7069). The figure needs numpy and matplotlib, which the set-up does not install; bad input
