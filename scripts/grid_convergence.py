@@ -22,6 +22,7 @@ timeseries.csv exists, theta0_oscillation and theta0_rms (scripts/pitch_amplitud
 Usage: grid_convergence.py [--tol KEY=FRACTION ...] [--json] RUN RUN [RUN ...]
 Defaults: --tol CT_mean=0.03 --tol theta0_oscillation=0.02 --tol theta0=0.02.
 """
+import argparse
 import json
 import math
 import os
@@ -133,36 +134,31 @@ def markdown(result):
     return '\n'.join(lines)
 
 
-def main(argv):
-    tol = dict(DEFAULT_TOL)
-    runs, as_json = [], False
-    i = 0
-    while i < len(argv):
-        a = argv[i]
-        if a == '--json':
-            as_json = True
-        elif a == '--tol':
-            if i + 1 >= len(argv) or '=' not in argv[i + 1]:
-                sys.exit('grid_convergence.py: --tol takes KEY=FRACTION (KEY one of %s)'
-                         % ', '.join(QUANTITIES))
-            k, v = argv[i + 1].split('=', 1)
-            try:
-                tol[k] = float(v)
-            except ValueError:
-                tol[k] = -1.0
-            if k not in QUANTITIES or not 0 < tol[k] < 1:
-                sys.exit('grid_convergence.py: --tol %s: KEY one of %s, FRACTION in (0, 1)'
-                         % (argv[i + 1], ', '.join(QUANTITIES)))
-            i += 1
-        elif a.startswith('-'):
-            sys.exit(__doc__)
-        else:
-            runs.append(a)
-        i += 1
-    if len(runs) < 2:
-        sys.exit(__doc__)
+def tolerance(text):
+    key, _, value = text.partition('=')
     try:
-        data = [read_run(r) for r in runs]
+        fraction = float(value)
+    except ValueError:
+        fraction = -1.0
+    if key not in QUANTITIES or not 0 < fraction < 1:
+        raise argparse.ArgumentTypeError('%s: KEY one of %s, FRACTION in (0, 1)'
+                                         % (text, ', '.join(QUANTITIES)))
+    return key, fraction
+
+
+def main(argv):
+    ap = argparse.ArgumentParser(description='Grid convergence of a run sequence (see the '
+                                 'module docstring).')
+    ap.add_argument('runs', nargs='+', metavar='RUN')
+    ap.add_argument('--tol', type=tolerance, action='append', default=[],
+                    metavar='KEY=FRACTION')
+    ap.add_argument('--json', action='store_true')
+    args = ap.parse_args(argv)
+    if len(args.runs) < 2:
+        ap.error('a sequence needs at least two runs')
+    tol = dict(DEFAULT_TOL, **dict(args.tol))
+    try:
+        data = [read_run(r) for r in args.runs]
     except (OSError, KeyError, ValueError) as err:
         sys.exit('grid_convergence.py: %s' % err)
     cells = [d['cells'] for d in data]
@@ -170,7 +166,7 @@ def main(argv):
         sys.exit('grid_convergence.py: two runs have the same number of cells; a sequence needs '
                  'a different resolution for each run')
     result = analyse(data, tol)
-    print(json.dumps(result, indent=2) if as_json else markdown(result))
+    print(json.dumps(result, indent=2) if args.json else markdown(result))
 
 
 if __name__ == '__main__':
