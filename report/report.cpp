@@ -30,7 +30,17 @@ struct Row {
   std::string id, ss, forcing, status;
   double St_w, f_ratio, K, CT, theta0, lambda_E;
   int r;
+  double initial_angle; // theta(0) of a perturbed member; 0 (or NaN: an older study) otherwise
 };
+int realization_of(const Row* r) {
+  return r->r;
+}
+double ct_of(const Row* r) {
+  return r->CT;
+}
+double theta0_of(const Row* r) {
+  return r->theta0;
+}
 
 // The page's figure: the PNG, its caption, and links to the data and the vector versions
 // (written beside the PNG by ChartWriter; `vector` false for a figure that has none).
@@ -128,7 +138,8 @@ static fs::path build_report(const fs::path& dir, const ReportOptions& o, Report
   for (const auto& r : summary)
     rows.push_back({r.at("case"), r.at("sea_state"), r.at("forcing"), r.at("status"),
                     num(r, "St_w"), num(r, "f_ratio"), num(r, "K"), num(r, "CT_mean"),
-                    num(r, "theta0"), num(r, "lambda_E"), static_cast<int>(num(r, "realization"))});
+                    num(r, "theta0"), num(r, "lambda_E"), static_cast<int>(num(r, "realization")),
+                    num(r, "initial_angle")});
   std::vector<std::string> sea_states;
   for (const Row& r : rows)
     if (std::find(sea_states.begin(), sea_states.end(), r.ss) == sea_states.end())
@@ -218,7 +229,10 @@ static fs::path build_report(const fs::path& dir, const ReportOptions& o, Report
         continue;
       const Table ts = read_csv(dir / "runs" / r.id / "timeseries.csv");
       Series sh, st;
-      sh.label = st.label = "R" + std::to_string(r.r);
+      sh.label = st.label = "R" + std::to_string(r.r) +
+                            (std::isfinite(r.initial_angle) && r.initial_angle != 0
+                                 ? " theta(0) " + fmt(r.initial_angle, 2)
+                                 : "");
       sh.style = st.style = Series::Style::line;
       sh.color = st.color = render::palette(n++);
       const std::size_t stride = std::max<std::size_t>(1, ts.size() / 3000);
@@ -291,12 +305,12 @@ static fs::path build_report(const fs::path& dir, const ReportOptions& o, Report
       s.label = ss;
       s.color = render::palette(k++);
       for (const auto& [fr, list] : by[ss]) {
-        double m = 0, lo = 1e300, hi = -1e300, tm = 0, tlo = 1e300, thi = -1e300;
+        const double m = ensemble_mean(list, ct_of, realization_of);
+        const double tm = ensemble_mean(list, theta0_of, realization_of);
+        double lo = 1e300, hi = -1e300, tlo = 1e300, thi = -1e300;
         for (const Row* r : list) {
-          m += r->CT / list.size();
           lo = std::min(lo, r->CT);
           hi = std::max(hi, r->CT);
-          tm += r->theta0 / list.size();
           tlo = std::min(tlo, r->theta0);
           thi = std::max(thi, r->theta0);
         }
@@ -315,7 +329,8 @@ static fs::path build_report(const fs::path& dir, const ReportOptions& o, Report
         "ss1_spectrum_Ct / ss2_spectrum_Ct / ss3_spectrum_Ct (b)", "ct_vs_ftheta.png",
         "ct_vs_ftheta.csv",
         "Cycle-averaged C_T against f_theta/f_eff for each sea state: markers at the "
-        "mean over the realizations run, bars spanning their min and max.");
+        "mean over the realizations run (the members of a realization averaged first), bars "
+        "spanning the min and max of all its runs.");
   }
 
   // LEV-model curves (written by the study from solver/lev_model).
@@ -342,7 +357,7 @@ static fs::path build_report(const fs::path& dir, const ReportOptions& o, Report
         if (r.forcing == forcing && r.status == "finished" && std::isfinite(r.CT))
           m[r.ss][r.f_ratio].push_back(&r);
       for (const auto& [ss, per] : m) {
-        const auto [it, best] = best_tuning(per, [](const Row* r) { return r->CT; });
+        const auto [it, best] = best_tuning(per, ct_of, realization_of);
         if (it == per.end())
           continue;
         const auto& [bf, list] = *it;
@@ -437,9 +452,9 @@ static fs::path build_report(const fs::path& dir, const ReportOptions& o, Report
         const auto it = per.find(fr);
         if (it == per.end())
           continue;
-        double m = 0, lo = 1e300, hi = -1e300;
+        const double m = ensemble_mean(it->second, theta0_of, realization_of);
+        double lo = 1e300, hi = -1e300;
         for (const Row* r : it->second) {
-          m += r->theta0 / it->second.size();
           lo = std::min(lo, r->theta0);
           hi = std::max(hi, r->theta0);
         }
@@ -474,7 +489,7 @@ static fs::path build_report(const fs::path& dir, const ReportOptions& o, Report
          "<th>f_theta/f_eff (opt)</th><th>peak mean C_T</th><th>K</th><th>K* (N m/rad)</th></tr>\n";
     for (const auto& ss : sea_states) {
       const auto& per = by[ss];
-      const auto [it, best] = best_tuning(per, [](const Row* r) { return r->CT; });
+      const auto [it, best] = best_tuning(per, ct_of, realization_of);
       if (it == per.end())
         continue;
       const double bf = it->first, bk = it->second.front()->K, st = it->second.front()->St_w;

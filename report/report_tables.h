@@ -49,19 +49,38 @@ inline double num(const std::map<std::string, std::string>& r, const std::string
   }
 }
 
+// The ensemble mean of `value(run)` over `runs`, realization by realization: the runs of one
+// realization (its perturbed members, `wap study`'s initial_angles) are averaged first, then the
+// realizations, so that a realization run as five members weighs as much as one run once. NaN
+// for no runs.
+template <class Runs, class Value, class Realization>
+double ensemble_mean(const Runs& runs, Value value, Realization realization) {
+  std::map<int, std::pair<double, int>> per; // realization -> (sum, count)
+  for (const auto& run : runs) {
+    auto& [sum, n] = per[realization(run)];
+    sum += value(run);
+    ++n;
+  }
+  if (per.empty())
+    return NAN;
+  double mean = 0;
+  for (const auto& [r, sn] : per)
+    mean += sn.first / sn.second / static_cast<double>(per.size());
+  return mean;
+}
+
 // The tuning of highest ensemble-mean C_T: in `per` (f_theta/f_eff -> that tuning's runs), the
-// entry whose runs' mean of `ct(run)` is largest (the first of equals; non-finite means are
-// passed over), with that mean; end() when there is none. The report's figure of peaks, its design
-// table and its validation section all ask this one question, so they answer it here, the same way.
-template <class PerTuning, class CT>
-auto best_tuning(const PerTuning& per, CT ct)
+// entry whose ensemble mean of `ct(run)` (ensemble_mean, by `realization(run)`) is largest (the
+// first of equals; non-finite means are passed over), with that mean; end() when there is none.
+// The report's figure of peaks, its design table and its validation section all ask this one
+// question, so they answer it here, the same way.
+template <class PerTuning, class CT, class Realization>
+auto best_tuning(const PerTuning& per, CT ct, Realization realization)
     -> std::pair<typename PerTuning::const_iterator, double> {
   auto best = per.end();
   double best_mean = NAN;
   for (auto it = per.begin(); it != per.end(); ++it) {
-    double mean = 0;
-    for (const auto& run : it->second)
-      mean += ct(run) / static_cast<double>(it->second.size());
+    const double mean = ensemble_mean(it->second, ct, realization);
     if (!std::isfinite(mean))
       continue;
     if (best == per.end() || mean > best_mean) {

@@ -93,6 +93,7 @@ StudyStanding read_study_standing(const fs::path& dir) {
   s.dir = dir;
   struct Run {
     double CT, theta0, St_w, lev;
+    int realization;
   };
   std::map<std::string, std::map<double, std::vector<Run>>> by; // sea state, f_ratio
   for (const auto& r : summary) {
@@ -104,24 +105,63 @@ StudyStanding read_study_standing(const fs::path& dir) {
     if (!g.empty() && std::find(s.grids.begin(), s.grids.end(), g) == s.grids.end())
       s.grids.push_back(g);
     ++s.runs;
-    by[r.at("sea_state")][num(r, "f_ratio")].push_back(
-        {num(r, "CT_mean"), num(r, "theta0"), num(r, "St_w"), number(m, "lev_theta0_opt")});
+    by[r.at("sea_state")][num(r, "f_ratio")].push_back({num(r, "CT_mean"), num(r, "theta0"),
+                                                        num(r, "St_w"), number(m, "lev_theta0_opt"),
+                                                        static_cast<int>(num(r, "realization"))});
   }
+  for (const auto& [ss, per] : by)
+    for (const auto& [fr, list] : per) {
+      std::map<int, std::vector<const Run*>> of;
+      for (const Run& r : list)
+        of[r.realization].push_back(&r);
+      for (const auto& [real, runs] : of) {
+        if (runs.size() < 2)
+          continue;
+        MemberSpread m;
+        m.sea_state = ss;
+        m.f_ratio = fr;
+        m.realization = real;
+        m.members = static_cast<int>(runs.size());
+        double sum = 0, sq = 0, tsum = 0;
+        m.CT_min = m.theta0_min = INFINITY;
+        m.CT_max = m.theta0_max = -INFINITY;
+        for (const Run* r : runs) {
+          sum += r->CT;
+          tsum += r->theta0;
+          m.CT_min = std::min(m.CT_min, r->CT);
+          m.CT_max = std::max(m.CT_max, r->CT);
+          m.theta0_min = std::min(m.theta0_min, r->theta0);
+          m.theta0_max = std::max(m.theta0_max, r->theta0);
+        }
+        const double n = static_cast<double>(runs.size());
+        m.CT_mean = sum / n;
+        m.theta0_mean = tsum / n;
+        for (const Run* r : runs)
+          sq += (r->CT - m.CT_mean) * (r->CT - m.CT_mean);
+        m.CT_std = std::sqrt(sq / (n - 1));
+        s.members.push_back(m);
+      }
+    }
   for (const auto& [ss, per] : by) {
     StudyPeak best;
     best.sea_state = ss;
-    const auto [it, ct] = best_tuning(per, [](const Run& r) { return r.CT; });
+    const auto realization = [](const Run& r) { return r.realization; };
+    const auto [it, ct] = best_tuning(
+        per, [](const Run& r) { return r.CT; }, realization);
     if (it != per.end()) {
       const auto& [fr, list] = *it;
-      double th = 0;
-      for (const Run& r : list)
-        th += r.theta0 / static_cast<double>(list.size());
       best.f_ratio = fr;
       best.CT = ct;
-      best.theta0 = th;
+      best.theta0 = ensemble_mean(
+          list, [](const Run& r) { return r.theta0; }, realization);
       best.St_w = list.front().St_w;
       best.lev_theta0_opt = list.front().lev;
-      best.realizations = static_cast<int>(list.size());
+      std::vector<int> distinct;
+      for (const Run& r : list)
+        if (std::find(distinct.begin(), distinct.end(), r.realization) == distinct.end())
+          distinct.push_back(r.realization);
+      best.realizations = static_cast<int>(distinct.size());
+      best.runs = static_cast<int>(list.size());
       auto [lo, hi] = std::minmax_element(list.begin(), list.end(),
                                           [](const Run& a, const Run& b) { return a.CT < b.CT; });
       best.CT_min = lo->CT;
@@ -195,7 +235,7 @@ ValidationSection validation_section(const StudyStanding& study,
   ValidationSection v;
   std::ostringstream h, csv;
   csv << "study,grid,sea_state,St_w,f_ratio_at_peak,CT_peak,CT_min,CT_max,CT_paper,CT_ratio,"
-         "theta0,theta0_min,theta0_max,lev_theta0_opt,realizations\n";
+         "theta0,theta0_min,theta0_max,lev_theta0_opt,realizations,runs\n";
   h << "<h2 id=\"validation\">Validation: how far to trust these numbers</h2>\n";
   // 1. grid
   h << "<p>This study's " << study.runs << " finished bimodal run" << (study.runs == 1 ? "" : "s")
@@ -226,14 +266,16 @@ ValidationSection validation_section(const StudyStanding& study,
       const double paper = paper_peak_ct(p.St_w);
       t << "<tr><td>" << esc(s.label()) << "</td><td>" << esc(p.sea_state) << "</td><td>"
         << fmt(p.St_w) << "</td><td>" << fmt(p.f_ratio) << "</td><td>" << fmt(p.CT) << " ("
-        << fmt(p.CT_min) << " – " << fmt(p.CT_max) << ", " << p.realizations << " R)</td><td>"
+        << fmt(p.CT_min) << " – " << fmt(p.CT_max) << ", " << p.realizations << " R"
+        << (p.runs > p.realizations ? ", " + std::to_string(p.runs) + " runs" : "") << ")</td><td>"
         << fmt(paper) << "</td><td>" << fmt(p.CT / paper, 2) << "</td><td>" << fmt(p.theta0) << " ("
         << fmt(p.theta0_min) << " – " << fmt(p.theta0_max) << ")</td><td>" << fmt(p.lev_theta0_opt)
         << "</td></tr>\n";
       csv << s.dir.filename().string() << ",\"" << s.label() << "\"," << p.sea_state << ","
           << p.St_w << "," << p.f_ratio << "," << p.CT << "," << p.CT_min << "," << p.CT_max << ","
           << paper << "," << p.CT / paper << "," << p.theta0 << "," << p.theta0_min << ","
-          << p.theta0_max << "," << p.lev_theta0_opt << "," << p.realizations << "\n";
+          << p.theta0_max << "," << p.lev_theta0_opt << "," << p.realizations << "," << p.runs
+          << "\n";
     }
   };
   std::ostringstream table;
@@ -241,7 +283,9 @@ ValidationSection validation_section(const StudyStanding& study,
   for (const StudyStanding& o : others)
     rows(o, table);
   h << "<h3>Against the paper</h3><p>Per sea state, the tuning of highest ensemble-mean C_T "
-       "among those run, its realizations' range, the paper's peak value quoted in its text, "
+       "among those run (the perturbed members of a realization, where there are any, averaged "
+       "before the realizations), the range of its runs, the paper's peak value quoted in its "
+       "text, "
        "and the pitch amplitude there against the LEV model's optimum theta0,opt."
     << (others.empty() ? ""
                        : " Rows of other studies (<code>--compare</code>) show how the answer "
@@ -250,6 +294,28 @@ ValidationSection validation_section(const StudyStanding& study,
        "peak</th><th>peak mean C_T (min – max)</th><th>paper</th><th>ratio</th><th>theta0 "
        "(rad)</th><th>LEV theta0,opt</th></tr>\n"
     << table.str() << "</table>\n";
+  // 2b. perturbed members
+  std::ostringstream members;
+  auto member_rows = [&](const StudyStanding& s) {
+    for (const MemberSpread& m : s.members)
+      members << "<tr><td>" << esc(s.label()) << "</td><td>" << esc(m.sea_state) << "</td><td>"
+              << fmt(m.f_ratio) << "</td><td>R" << m.realization << "</td><td>" << m.members
+              << "</td><td>" << fmt(m.CT_mean) << " (" << fmt(m.CT_min) << " – " << fmt(m.CT_max)
+              << ")</td><td>" << share(m.CT_std / std::abs(m.CT_mean)) << "</td><td>"
+              << fmt(m.theta0_mean) << " (" << fmt(m.theta0_min) << " – " << fmt(m.theta0_max)
+              << ")</td></tr>\n";
+  };
+  member_rows(study);
+  for (const StudyStanding& o : others)
+    member_rows(o);
+  if (!members.str().empty())
+    h << "<h3>Perturbed members</h3><p>Realizations run several times from initial angles "
+         "theta(0) that differ by a few microradians (<code>initial_angles</code> of the "
+         "study file). Where the members' one-period means spread, that spread, not one run, "
+         "is what a grid change has to be read against.</p>\n<table><tr><th>grid</th><th>sea "
+         "state</th><th>f_theta/f_eff</th><th>realization</th><th>members</th><th>mean C_T "
+         "(min – max)</th><th>std / mean</th><th>theta0 (min – max)</th></tr>\n"
+      << members.str() << "</table>\n";
   v.html_before_figure = h.str();
   // 3. against the reference
   std::ostringstream r;

@@ -37,14 +37,26 @@ struct StudyPeak {
   double CT = NAN, CT_min = NAN, CT_max = NAN;             // over its realizations
   double theta0 = NAN, theta0_min = NAN, theta0_max = NAN; // at that tuning
   double lev_theta0_opt = NAN;
-  int realizations = 0;
+  int realizations = 0; // distinct realizations at that tuning
+  int runs = 0;         // its runs: more than realizations where members were run
+};
+// The perturbed members of one realization at one tuning (`wap study`'s initial_angles): how
+// far a run's one-period mean moves when only its initial state does. A grid change of one
+// run smaller than this spread cannot be read.
+struct MemberSpread {
+  std::string sea_state;
+  double f_ratio = NAN;
+  int realization = 0, members = 0;
+  double CT_mean = NAN, CT_min = NAN, CT_max = NAN, CT_std = NAN; // std: sample, n - 1
+  double theta0_mean = NAN, theta0_min = NAN, theta0_max = NAN;
 };
 struct StudyStanding {
   std::filesystem::path dir;
-  std::vector<std::string> grids; // distinct grid descriptions of its finished runs
-  int runs = 0;                   // finished bimodal runs
-  std::vector<StudyPeak> peaks;   // one per sea state with a finished bimodal run
-  std::string label() const;      // its grid, or "several grids"
+  std::vector<MemberSpread> members; // every realization run as more than one member
+  std::vector<std::string> grids;    // distinct grid descriptions of its finished runs
+  int runs = 0;                      // finished bimodal runs
+  std::vector<StudyPeak> peaks;      // one per sea state with a finished bimodal run
+  std::string label() const;         // its grid, or "several grids"
 };
 // From DIR/summary.csv and DIR/runs/*/metrics.json; throws std::runtime_error when DIR has
 // no summary.csv.

@@ -25,6 +25,7 @@ set(WAP_TEST_SOURCES
   runs/test_run_resume.cpp
   runs/test_run_start_from.cpp
   runs/test_metrics.cpp
+  runs/test_study_members.cpp
   runs/test_history_compare.cpp
   render/test_render.cpp
   render/test_field_raster.cpp

@@ -3,6 +3,8 @@
 #include "atomic_file.h"
 #include "error.h"
 
+#include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <fstream>
 #include <iomanip>
@@ -52,6 +54,34 @@ std::vector<T> read_list(const toml::table& t, const std::string& key, std::vect
   return out;
 }
 
+// study.initial_angles: numbers (rad) within the case file's pitch.initial_angle range, each
+// once (two equal angles would be one case twice).
+std::vector<double> read_angles(const toml::table& t, const std::string& where) {
+  const std::string key = where + ".initial_angles";
+  const toml::node* n = t.get("initial_angles");
+  if (!n)
+    return {0.0};
+  const toml::array* a = n->as_array();
+  if (!a || a->empty())
+    throw InputError(key + " must be a non-empty array of angles in rad");
+  if (a->size() > 1000)
+    throw InputError(key + " has more than 1000 entries");
+  std::vector<double> out;
+  for (const auto& e : *a) {
+    auto d = e.value_exact<double>();
+    auto i = e.value_exact<int64_t>();
+    if (!d && !i)
+      throw InputError(key + " must hold numbers (rad)");
+    const double v = d ? *d : static_cast<double>(*i);
+    if (!(v >= -1.5 && v <= 1.5))
+      throw InputError(key + " = " + std::to_string(v) + " is out of range [-1.5, 1.5] rad");
+    if (std::find(out.begin(), out.end(), v) != out.end())
+      throw InputError(key + " holds " + std::to_string(v) + " twice");
+    out.push_back(v);
+  }
+  return out;
+}
+
 std::string ratio_text(double r) {
   std::ostringstream s;
   s << r;
@@ -71,8 +101,9 @@ StudyConfig parse_study(std::string_view text, const std::string& origin) {
     s.f_ratios = read_list<double>(*st, "f_ratios", s.f_ratios, where);
     s.realizations = read_list<int>(*st, "realizations", s.realizations, where);
     s.forcings = read_list<std::string>(*st, "forcings", s.forcings, where);
+    s.initial_angles = read_angles(*st, where);
   }
-  for (const char* k : {"f_ratios", "realizations", "forcings"})
+  for (const char* k : {"f_ratios", "realizations", "forcings", "initial_angles"})
     study.mark_known(k);
   for (const auto& f : s.forcings)
     if (f != "bimodal" && f != "sinusoid" && f != "unimodal")
@@ -149,38 +180,59 @@ StudyConfig load_study(const fs::path& path) {
   return parse_study(s.str(), path.string());
 }
 
+std::string member_suffix(double angle) {
+  if (angle == 0.0)
+    return "";
+  char buf[64];
+  const auto [end, ec] = std::to_chars(buf, buf + sizeof buf, angle);
+  std::string t(buf, ec == std::errc() ? end : buf);
+  // 1e-06 -> 1e-6: the exponent's leading zeros carry nothing
+  if (const auto e = t.find('e'); e != std::string::npos) {
+    std::size_t d = e + 1;
+    if (d < t.size() && (t[d] == '-' || t[d] == '+'))
+      ++d;
+    while (d + 1 < t.size() && t[d] == '0')
+      t.erase(d, 1);
+  }
+  return "_theta" + t;
+}
+
 std::vector<StudyCase> expand(const StudyConfig& s) {
   std::vector<StudyCase> out;
   for (const auto& [ss, wc] : s.sea_states)
     for (const auto& forcing : s.forcings)
       for (double f : s.f_ratios)
-        for (int r : s.realizations) {
-          StudyCase c;
-          c.sea_state = ss;
-          // a measured sea is run as measured where the study says "bimodal" (the sea itself)
-          c.forcing = wc.forcing == "measured" && forcing == "bimodal" ? "measured" : forcing;
-          c.f_ratio = f;
-          c.realization = r;
-          c.id = ss + "_" + c.forcing + "_f" + ratio_text(f) + "_R" + std::to_string(r);
-          c.config.name = c.id;
-          c.config.waves = wc;
-          c.config.waves.realization = r;
-          if (forcing == "sinusoid") {
-            c.config.waves.forcing = "sinusoid";
-            c.config.waves.match = "st_w";
-          } else if (forcing == "unimodal") {
-            // Raut et al.'s comparison: one Bretschneider spectrum with the bimodal state's
-            // energy, its peak at the bimodal f_eff.
-            const WaveForcing bf = make_wave_forcing(wc);
-            c.config.waves.forcing = "unimodal";
-            c.config.waves.shape = "bretschneider";
-            c.config.waves.hs = 4.0 * std::sqrt(bf.E_total);
-            c.config.waves.fp = bf.f_eff;
+        for (int r : s.realizations)
+          for (double angle : s.initial_angles) {
+            StudyCase c;
+            c.sea_state = ss;
+            // a measured sea is run as measured where the study says "bimodal" (the sea itself)
+            c.forcing = wc.forcing == "measured" && forcing == "bimodal" ? "measured" : forcing;
+            c.f_ratio = f;
+            c.realization = r;
+            c.initial_angle = angle;
+            c.id = ss + "_" + c.forcing + "_f" + ratio_text(f) + "_R" + std::to_string(r) +
+                   member_suffix(angle);
+            c.config.name = c.id;
+            c.config.waves = wc;
+            c.config.waves.realization = r;
+            if (forcing == "sinusoid") {
+              c.config.waves.forcing = "sinusoid";
+              c.config.waves.match = "st_w";
+            } else if (forcing == "unimodal") {
+              // Raut et al.'s comparison: one Bretschneider spectrum with the bimodal state's
+              // energy, its peak at the bimodal f_eff.
+              const WaveForcing bf = make_wave_forcing(wc);
+              c.config.waves.forcing = "unimodal";
+              c.config.waves.shape = "bretschneider";
+              c.config.waves.hs = 4.0 * std::sqrt(bf.E_total);
+              c.config.waves.fp = bf.f_eff;
+            }
+            c.config.wap = s.run;
+            c.config.wap->f_ratio = f;
+            c.config.wap->initial_angle = angle;
+            out.push_back(std::move(c));
           }
-          c.config.wap = s.run;
-          c.config.wap->f_ratio = f;
-          out.push_back(std::move(c));
-        }
   return out;
 }
 
@@ -188,8 +240,8 @@ int write_summary(const fs::path& dir, const std::vector<StudyCase>& cases,
                   const std::vector<std::string>& failures) {
   std::ostringstream s;
   s << std::setprecision(8)
-    << "case,sea_state,forcing,lambda_E,St_w,f_eff,f_ratio,K,realization,CT_mean,theta0,"
-       "n_cycles,status,reason\n";
+    << "case,sea_state,forcing,lambda_E,St_w,f_eff,f_ratio,K,realization,initial_angle,CT_mean,"
+       "theta0,n_cycles,status,reason\n";
   int finished = 0;
   for (std::size_t k = 0; k < cases.size(); ++k) {
     const StudyCase& c = cases[k];
@@ -224,8 +276,8 @@ int write_summary(const fs::path& dir, const std::vector<StudyCase>& cases,
         ch = ';';
     s << c.id << "," << c.sea_state << "," << c.forcing << "," << num("lambda_E") << ","
       << num("St_w") << "," << num("f_eff") << "," << c.f_ratio << "," << num("K") << ","
-      << c.realization << "," << num("CT_mean") << "," << num("theta0") << "," << num("n_cycles")
-      << "," << status << "," << reason << "\n";
+      << c.realization << "," << c.initial_angle << "," << num("CT_mean") << "," << num("theta0")
+      << "," << num("n_cycles") << "," << status << "," << reason << "\n";
   }
   write_file_atomic(dir / "summary.csv", s.str());
   return finished;

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <sstream>
 #include <stdexcept>
 #include <vector>
 
@@ -115,13 +116,88 @@ TEST(ValidationSection, ANonStudyIsAnError) {
                std::runtime_error);
 }
 
+namespace {
+struct TestRun {
+  double ct;
+  int realization;
+};
+double ct_of(const TestRun& r) {
+  return r.ct;
+}
+int realization_of(const TestRun& r) {
+  return r.realization;
+}
+} // namespace
+
 TEST(BestTuning, HighestEnsembleMeanFirstOfEqualsAndNoNaN) {
-  const std::map<double, std::vector<double>> per = {
-      {3, {0.20, 0.22}}, {4, {0.30, NAN}}, {5, {0.25, 0.27}}, {6, {0.27, 0.25}}, {7, {0.1}}};
-  const auto [it, mean] = best_tuning(per, [](double ct) { return ct; });
+  const std::map<double, std::vector<TestRun>> per = {{3, {{0.20, 1}, {0.22, 2}}},
+                                                      {4, {{0.30, 1}, {NAN, 2}}},
+                                                      {5, {{0.25, 1}, {0.27, 2}}},
+                                                      {6, {{0.27, 1}, {0.25, 2}}},
+                                                      {7, {{0.1, 1}}}};
+  const auto [it, mean] = best_tuning(per, ct_of, realization_of);
   ASSERT_NE(it, per.end());
   EXPECT_EQ(it->first, 5.0); // 5 and 6 both average 0.26; the NaN tuning 4 is passed over
   EXPECT_NEAR(mean, 0.26, 1e-15);
-  const std::map<double, std::vector<double>> none = {{3, {NAN}}};
-  EXPECT_EQ(best_tuning(none, [](double ct) { return ct; }).first, none.end());
+  const std::map<double, std::vector<TestRun>> none = {{3, {{NAN, 1}}}};
+  EXPECT_EQ(best_tuning(none, ct_of, realization_of).first, none.end());
+}
+
+// Three members of R1 and one run of R2: the ensemble mean is that of the two realizations,
+// (1.2 + 0.6) / 2, not the runs' 1.05; so the tuning whose realizations both give 0.95 wins.
+TEST(BestTuning, MembersOfARealizationAreAveragedBeforeTheRealizations) {
+  const std::vector<TestRun> a = {{1.0, 1}, {1.2, 1}, {1.4, 1}, {0.6, 2}};
+  EXPECT_NEAR(ensemble_mean(a, ct_of, realization_of), 0.9, 1e-15);
+  EXPECT_TRUE(std::isnan(ensemble_mean(std::vector<TestRun>{}, ct_of, realization_of)));
+  const std::map<double, std::vector<TestRun>> per = {{5, a}, {6, {{0.95, 1}, {0.95, 2}}}};
+  const auto [it, mean] = best_tuning(per, ct_of, realization_of);
+  ASSERT_NE(it, per.end());
+  EXPECT_EQ(it->first, 6.0);
+  EXPECT_NEAR(mean, 0.95, 1e-15);
+}
+
+// SS3 f6: R1 run as three members (initial angles 0, 1e-6, -1e-6), R2 once. The peak is the
+// mean of the realizations, R1's members averaged first; the members' spread gets a row.
+TEST(ValidationSection, PerturbedMembersAreAveragedAndTheirSpreadShown) {
+  const fs::path d = fs::temp_directory_path() / "wap_validation_members";
+  fs::remove_all(d);
+  std::string csv = "case,sea_state,forcing,lambda_E,St_w,f_eff,f_ratio,K,realization,"
+                    "initial_angle,CT_mean,theta0,n_cycles,status,reason\n";
+  const struct {
+    const char* id;
+    double angle, ct, th;
+    int r;
+  } runs[] = {{"SS3_bimodal_f6_R1", 0, 0.96, 0.62, 1},
+              {"SS3_bimodal_f6_R1_theta1e-6", 1e-6, 1.08, 0.71, 1},
+              {"SS3_bimodal_f6_R1_theta-1e-6", -1e-6, 1.02, 0.65, 1},
+              {"SS3_bimodal_f6_R2", 0, 0.90, 0.60, 2}};
+  for (const auto& r : runs) {
+    std::ostringstream row;
+    row << r.id << ",SS3,bimodal,0.25,0.437,0.146,6,1," << r.r << "," << r.angle << "," << r.ct
+        << "," << r.th << ",1,finished,\n";
+    csv += row.str();
+    write(d / "runs" / r.id / "metrics.json",
+          nlohmann::json{{"solver", "ogrid"}, {"nx", 256}, {"ny", 253}}.dump());
+  }
+  write(d / "summary.csv", csv);
+  const StudyStanding s = read_study_standing(d);
+  ASSERT_EQ(s.peaks.size(), 1u);
+  EXPECT_EQ(s.peaks[0].realizations, 2);
+  EXPECT_EQ(s.peaks[0].runs, 4);
+  EXPECT_NEAR(s.peaks[0].CT, (1.02 + 0.90) / 2, 1e-12);     // not the runs' mean, 0.99
+  EXPECT_NEAR(s.peaks[0].theta0, (0.66 + 0.60) / 2, 1e-12); // R1's members: 0.66
+  EXPECT_DOUBLE_EQ(s.peaks[0].CT_min, 0.90);
+  EXPECT_DOUBLE_EQ(s.peaks[0].CT_max, 1.08);
+  ASSERT_EQ(s.members.size(), 1u); // R2 has one member: no spread
+  const MemberSpread& m = s.members[0];
+  EXPECT_EQ(m.realization, 1);
+  EXPECT_EQ(m.members, 3);
+  EXPECT_NEAR(m.CT_mean, 1.02, 1e-12);
+  EXPECT_NEAR(m.CT_std, 0.06, 1e-12); // deviations -0.06, +0.06, 0: sqrt(0.0072 / 2)
+  EXPECT_DOUBLE_EQ(m.theta0_min, 0.62);
+  EXPECT_DOUBLE_EQ(m.theta0_max, 0.71);
+  const ValidationSection v = validation_section(s, {}, {});
+  for (const char* want : {"Perturbed members", "2 R, 4 runs", "5.9 %", "<td>R1</td><td>3</td>"})
+    EXPECT_NE(v.html_before_figure.find(want), std::string::npos) << want;
+  fs::remove_all(d);
 }
