@@ -259,4 +259,49 @@ else
   echo "skip compare_nose_flow (no numpy)"
 fi
 
+# member_divergence.py: a base run and a member whose theta parts as 1e-6 exp(t/3) (so
+# |delta theta| passes 1e-3 rad at t = 3 ln 1000 = 20.72) and whose C_T is 1.0 higher on
+# [40, 44] only. With 4-unit bins that bin carries the whole difference of the period means,
+# 4/37.5, and the shares add up to the difference of the metrics' CT_mean.
+if python3 -c "import numpy, matplotlib" 2> /dev/null; then
+  python3 - "$tmp/md" <<'PY'
+import json, math, os, sys
+for name, member in (('base', False), ('member', True)):
+    d = '%s/%s' % (sys.argv[1], name); os.makedirs(d)
+    t, rows = 0.0, []
+    while t < 75.0:
+        t = min(75.0, t + 2e-3 * (1 + 0.3 * math.sin(37.0 * t)))
+        th = 0.3 * math.sin(t) + (1e-6 * math.exp(t / 3) if member else 0.0)
+        ct = 0.5 + 0.2 * math.sin(3 * t) + (1.0 if member and 40 <= t <= 44 else 0.0)
+        rows.append('%.12g,0,0,0,%.12g,0,%.12g,0,%.12g,0,1' % (t, th, ct, 0.1 * math.cos(t)))
+    with open(d + '/timeseries.csv', 'w') as f:
+        f.write('t,h,hdot,hddot,theta,thetadot,CT,CL,CM,cfl,iterations\n' + '\n'.join(rows) + '\n')
+    ct = 0.5 + 0.2 * (math.cos(112.5) - math.cos(225.0)) / (3 * 37.5) + (4 / 37.5 if member else 0)
+    json.dump({'status': 'finished', 'period': 37.5, 'transient': 37.5, 'n_cycles': 1,
+               'CT_mean': ct, 'theta0': 0.3}, open(d + '/metrics.json', 'w'))
+PY
+  python3 "$src/scripts/member_divergence.py" --bin 4 --json --figure "$tmp/md.png" \
+    "$tmp/md/base" "$tmp/md/member" > "$tmp/md.json"
+  check "member_divergence exit 0" $?
+  python3 - "$tmp/md.json" "$tmp/md.png" <<'PY'
+import json, math, os, sys
+r = json.load(open(sys.argv[1]))['members'][0]
+ls = r['largest_share']
+ok = abs(r['split_time'] - 3 * math.log(1000)) < 0.01 \
+    and abs(r['CT_difference'] - 4 / 37.5) < 1e-12 \
+    and (ls['t0'], ls['t1']) == (40, 44) and abs(ls['share'] - 4 / 37.5) < 2e-4 \
+    and abs(ls['fraction'] - 1) < 2e-3 and abs(r['sum_of_shares'] - 4 / 37.5) < 2e-4 \
+    and all(abs(b['share']) < 1e-9 for b in r['bins'] if b['t1'] <= 36) \
+    and os.path.getsize(sys.argv[2]) > 10000
+sys.exit(0 if ok else (print(r['split_time'], ls, r['sum_of_shares']) or 1))
+PY
+  check "member_divergence: where the runs part, and the one bin that carries the difference" $?
+  python3 "$src/scripts/member_divergence.py" "$tmp/md/base" "$tmp/nothing" > /dev/null 2>&1
+  [ $? -ne 0 ]; check "member_divergence: a missing member is an error" $?
+  python3 "$src/scripts/member_divergence.py" --bin 0 "$tmp/md/base" "$tmp/md/member" > /dev/null 2>&1
+  [ $? -ne 0 ]; check "member_divergence: a bin width of 0 is an error" $?
+else
+  echo "skip member_divergence (no numpy/matplotlib)"
+fi
+
 exit $fail
