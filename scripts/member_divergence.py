@@ -125,6 +125,10 @@ def figure(path, base, results, width):
     matplotlib.use('Agg')
     import matplotlib.pyplot as plt
     fig, (ax1, ax2) = plt.subplots(2, 1, figsize=(10, 7), sharex=True)
+    # the base first and wider, so that a member that never leaves it still shows on top
+    b0 = results[0]['bins']
+    ax2.step([b['t0'] for b in b0], [b['CT_base'] for b in b0], where='post', color='C0',
+             lw=3.0, label=os.path.basename(os.path.normpath(base['run'])) + ' (base)')
     for k, r in enumerate(results):
         c = 'C%d' % (k + 1)
         label = os.path.basename(os.path.normpath(r['member']))
@@ -132,10 +136,7 @@ def figure(path, base, results, width):
         ax1.semilogy(x, [max(b['max_dtheta'], 1e-16) for b in r['bins']], '.-', color=c,
                      label=label)
         ax2.step([b['t0'] for b in r['bins']], [b['CT_member'] for b in r['bins']], where='post',
-                 color=c, label=label)
-    b0 = results[0]['bins']
-    ax2.step([b['t0'] for b in b0], [b['CT_base'] for b in b0], where='post', color='C0',
-             lw=2.0, label=os.path.basename(os.path.normpath(base['run'])) + ' (base)')
+                 color=c, lw=1.2, label=label)
     for ax in (ax1, ax2):
         for edge in base['window']:
             ax.axvline(edge, color='0.6', lw=0.8, ls='--')
