@@ -138,7 +138,7 @@ static fs::path build_report(const fs::path& dir, const ReportOptions& o, Report
   for (const auto& r : summary)
     rows.push_back({r.at("case"), r.at("sea_state"), r.at("forcing"), r.at("status"),
                     num(r, "St_w"), num(r, "f_ratio"), num(r, "K"), num(r, "CT_mean"),
-                    num(r, "theta0"), num(r, "lambda_E"), static_cast<int>(num(r, "realization")),
+                    num(r, "theta0"), num(r, "lambda_E"), integer(r, "realization"),
                     num(r, "initial_angle")});
   std::vector<std::string> sea_states;
   for (const Row& r : rows)

@@ -49,6 +49,14 @@ inline double num(const std::map<std::string, std::string>& r, const std::string
   }
 }
 
+// An integer cell (a realization number): `fallback` where the cell is missing, malformed or
+// out of int's range, since casting such a double to int is undefined.
+inline int integer(const std::map<std::string, std::string>& r, const std::string& k,
+                   int fallback = 0) {
+  const double x = num(r, k);
+  return std::isfinite(x) && std::abs(x) < 1e9 ? static_cast<int>(x) : fallback;
+}
+
 // The ensemble mean of `value(run)` over `runs`, realization by realization: the runs of one
 // realization (its perturbed members, `wap study`'s initial_angles) are averaged first, then the
 // realizations, so that a realization run as five members weighs as much as one run once. NaN

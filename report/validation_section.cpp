@@ -107,7 +107,7 @@ StudyStanding read_study_standing(const fs::path& dir) {
     ++s.runs;
     by[r.at("sea_state")][num(r, "f_ratio")].push_back({num(r, "CT_mean"), num(r, "theta0"),
                                                         num(r, "St_w"), number(m, "lev_theta0_opt"),
-                                                        static_cast<int>(num(r, "realization"))});
+                                                        integer(r, "realization")});
   }
   for (const auto& [ss, per] : by)
     for (const auto& [fr, list] : per) {

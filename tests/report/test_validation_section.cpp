@@ -201,3 +201,15 @@ TEST(ValidationSection, PerturbedMembersAreAveragedAndTheirSpreadShown) {
     EXPECT_NE(v.html_before_figure.find(want), std::string::npos) << want;
   fs::remove_all(d);
 }
+
+// A realization cell that is missing or malformed reads as the fallback, never as a cast of
+// NaN or of a huge double to int (undefined).
+TEST(ReportTables, IntegerCellsFallBackWhenMalformed) {
+  const std::map<std::string, std::string> row = {
+      {"realization", "3"}, {"empty", ""}, {"text", "R2"}, {"huge", "1e300"}};
+  EXPECT_EQ(integer(row, "realization"), 3);
+  EXPECT_EQ(integer(row, "empty"), 0);
+  EXPECT_EQ(integer(row, "text"), 0);
+  EXPECT_EQ(integer(row, "huge", -1), -1);
+  EXPECT_EQ(integer(row, "absent", 7), 7);
+}
