@@ -30,30 +30,22 @@ import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import pitch_amplitude_readings  # noqa: E402
+import run_files  # noqa: E402
 
 QUANTITIES = ['CT_mean', 'theta0', 'theta0_oscillation', 'theta0_rms']
 DEFAULT_TOL = {'CT_mean': 0.03, 'theta0': 0.02, 'theta0_oscillation': 0.02}
 
 
 def read_run(run):
-    path = os.path.join(run, 'metrics.json')
-    try:
-        with open(path) as fh:
-            m = json.load(fh)
-    except (OSError, ValueError) as err:
-        raise ValueError('%s: %s' % (path, err))
-    if m.get('status', 'finished') != 'finished':
-        raise ValueError('%s: status "%s"; only finished runs count' % (path, m.get('status')))
-    cells = m.get('cells')
-    if not isinstance(cells, (int, float)) or cells <= 0:
-        raise ValueError('%s: key "cells" must be a positive number' % path)
+    m = run_files.read_metrics(run, positive=('cells',))
     values = {'CT_mean': m.get('CT_mean'), 'theta0': m.get('theta0')}
     if os.path.exists(os.path.join(run, 'timeseries.csv')):
         r = pitch_amplitude_readings.readings(run)
         values['theta0_oscillation'] = r['theta0_oscillation']
         values['theta0_rms'] = r['theta0_rms']
     values = {k: float(v) for k, v in values.items() if isinstance(v, (int, float))}
-    return {'run': run, 'cells': float(cells), 'h': float(cells) ** -0.5, 'values': values}
+    cells = float(m['cells'])
+    return {'run': run, 'cells': cells, 'h': cells ** -0.5, 'values': values}
 
 
 def observed_order(f1, f2, f3, r21, r32):

@@ -26,6 +26,9 @@ import json
 import os
 import sys
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import run_files  # noqa: E402
+
 
 def fail(msg):
     sys.exit('member_divergence.py: ' + msg)
@@ -33,37 +36,16 @@ def fail(msg):
 
 def read_run(run):
     import numpy as np
-    mpath = os.path.join(run, 'metrics.json')
     try:
-        with open(mpath) as fh:
-            m = json.load(fh)
-    except (OSError, ValueError) as err:
-        fail('%s: %s' % (mpath, err))
-    if m.get('status', 'finished') != 'finished':
-        fail('%s: status "%s"; only finished runs count' % (mpath, m.get('status')))
-    for key in ('period', 'transient', 'CT_mean'):
-        if not isinstance(m.get(key), (int, float)):
-            fail('%s: key "%s" must be a number' % (mpath, key))
-    tpath = os.path.join(run, 'timeseries.csv')
-    try:
-        with open(tpath) as fh:
-            head = fh.readline().strip().split(',')
-            rows = [ln.split(',') for ln in fh if ln.strip()]
-    except OSError as err:
-        fail('%s: %s' % (tpath, err))
-    for col in ('t', 'theta', 'CT', 'CM'):
-        if col not in head:
-            fail('%s: no "%s" column in its header' % (tpath, col))
-    idx = [head.index(c) for c in ('t', 'theta', 'CT', 'CM')]
-    try:
-        data = np.array([[float(r[i]) for i in idx] for r in rows if len(r) >= len(head)])
-    except ValueError as err:
-        fail('%s: %s' % (tpath, err))
-    if len(data) < 2 or np.any(np.diff(data[:, 0]) <= 0):
-        fail('%s: needs two or more rows at increasing times' % tpath)
-    window = (m['transient'], m['transient'] + int(m.get('n_cycles', 1)) * m['period'])
-    return {'run': run, 't': data[:, 0], 'theta': data[:, 1], 'CT': data[:, 2],
-            'CM': data[:, 3], 'metrics': m, 'window': window}
+        m = run_files.read_metrics(run, numbers=('period', 'transient', 'CT_mean'))
+        cols = run_files.read_columns(run, ('theta', 'CT', 'CM'))
+    except run_files.RunFileError as err:
+        fail(str(err))
+    if len(cols['t']) < 2:
+        fail('%s: needs two or more rows at increasing times' % os.path.join(run, 'timeseries.csv'))
+    return {'run': run, 't': np.array(cols['t']), 'theta': np.array(cols['theta']),
+            'CT': np.array(cols['CT']), 'CM': np.array(cols['CM']), 'metrics': m,
+            'window': run_files.averaging_window(m)}
 
 
 def bin_mean(t, y, lo, hi):

@@ -15,27 +15,23 @@ model's theta0,opt, does.
 
 Usage: pitch_amplitude_readings.py RUN [RUN...]   (prints one row per run, CSV)
 """
-import csv
-import json
 import math
+import os
 import sys
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import run_files  # noqa: E402
 
 
 def readings(run):
-    with open(run + '/metrics.json') as fh:
-        m = json.load(fh)
+    m = run_files.read_metrics(run, numbers=('period', 'transient'))
     T = m['period']
-    t0 = m['transient']
+    t0, t1 = run_files.averaging_window(m)
     n = int(m.get('n_cycles', 1))
-    t, th = [], []
-    with open(run + '/timeseries.csv') as fh:
-        for row in csv.DictReader(fh):
-            tt = float(row['t'])
-            if t0 <= tt <= t0 + n * T:
-                t.append(tt)
-                th.append(float(row['theta']))
+    cols = run_files.read_columns(run, ('theta',), window=(t0, t1))
+    t, th = cols['t'], cols['theta']
     if len(t) < 10:
-        raise ValueError('%s: no samples in its averaging window [%g, %g]' % (run, t0, t0 + n * T))
+        raise ValueError('%s: no samples in its averaging window [%g, %g]' % (run, t0, t1))
     per_period = []
     for k in range(n):
         seg = [x for tt, x in zip(t, th) if t0 + k * T <= tt <= t0 + (k + 1) * T]

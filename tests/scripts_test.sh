@@ -304,4 +304,40 @@ else
   echo "skip member_divergence (no numpy/matplotlib)"
 fi
 
+# run_files.py, the reading of a run directory that the three scripts above share: a run that
+# did not finish, a key that is not a number and times that do not increase are each refused by
+# every script that reads runs, with the file and the key named.
+python3 - "$tmp/rf" "$tmp/run" <<'PY'
+import json, os, shutil, sys
+root, good = sys.argv[1], sys.argv[2]
+m = json.load(open(good + '/metrics.json'))
+def make(name, metrics, series=None):
+    d = os.path.join(root, name); os.makedirs(d)
+    json.dump(metrics, open(d + '/metrics.json', 'w'))
+    if series is None:
+        shutil.copy(good + '/timeseries.csv', d)
+    else:
+        open(d + '/timeseries.csv', 'w').write(series)
+make('running', dict(m, status='running'))
+make('badperiod', dict(m, period='37.5'))
+make('boolcells', dict(m, cells=True))
+lines = open(good + '/timeseries.csv').read().splitlines()
+make('backwards', m, '\n'.join(lines[:50] + [lines[20]] + lines[50:]) + '\n')
+PY
+rf_refused() {  # script, run, text the error must hold
+  python3 "$src/scripts/$1" "$2" "$2" > /dev/null 2> "$tmp/rf.err"
+  [ $? -ne 0 ] && grep -q -- "$3" "$tmp/rf.err" && ! grep -q Traceback "$tmp/rf.err"
+}
+rf_refused pitch_amplitude_readings.py "$tmp/rf/running" 'status "running"' &&
+  rf_refused grid_convergence.py "$tmp/rf/running" 'metrics.json: status "running"' &&
+  rf_refused pitch_amplitude_readings.py "$tmp/rf/badperiod" 'key "period" must be a number' &&
+  rf_refused grid_convergence.py "$tmp/rf/boolcells" 'key "cells" must be a number' &&
+  rf_refused pitch_amplitude_readings.py "$tmp/rf/backwards" 'timeseries.csv: line 51: t = .* does not increase'
+check "run_files: unfinished runs, non-numbers and times that do not increase are refused, named" $?
+if python3 -c 'import numpy, matplotlib' 2> /dev/null; then
+  rf_refused member_divergence.py "$tmp/rf/running" 'metrics.json: status "running"' &&
+    rf_refused member_divergence.py "$tmp/rf/badperiod" 'key "period" must be a number'
+  check "run_files: member_divergence refuses the same runs" $?
+fi
+
 exit $fail
