@@ -293,13 +293,15 @@ static fs::path build_report(const fs::path& dir, const ReportOptions& o, Report
       by[r.ss][r.f_ratio].push_back(&r);
   {
     std::ostringstream csv;
-    csv << "sea_state,f_ratio,CT_mean,CT_min,CT_max,theta0_mean,theta0_min,theta0_max,St_w,n\n";
+    csv << "sea_state,f_ratio,CT_mean,CT_min,CT_max,theta0_mean,theta0_min,theta0_max,St_w,n,"
+           "realizations\n";
     FigureSpec f;
     f.title = "Mean thrust against spring tuning";
     f.empty_note = no_cycles;
     f.xlabel = "f_theta / f_eff";
     f.ylabel = "mean C_T";
     int k = 0;
+    std::string uneven; // tunings of fewer realizations than their sea state's others
     for (const auto& ss : sea_states) {
       Series s;
       s.label = ss;
@@ -319,9 +321,13 @@ static fs::path build_report(const fs::path& dir, const ReportOptions& o, Report
         s.lo.push_back(lo);
         s.hi.push_back(hi);
         csv << ss << "," << fr << "," << m << "," << lo << "," << hi << "," << tm << "," << tlo
-            << "," << thi << "," << list.front()->St_w << "," << list.size() << "\n";
+            << "," << thi << "," << list.front()->St_w << "," << list.size() << ","
+            << realization_count(list, realization_of) << "\n";
       }
       f.series.push_back(s);
+      const std::string fewer = fewer_realizations(by[ss], realization_of);
+      if (!fewer.empty())
+        uneven += (uneven.empty() ? "" : "; ") + ss + " at f_theta/f_eff = " + fewer;
     }
     sink.chart("ct_vs_ftheta", f, "ct_vs_ftheta.png");
     sink.text(out / "ct_vs_ftheta.csv", csv.str());
@@ -330,7 +336,11 @@ static fs::path build_report(const fs::path& dir, const ReportOptions& o, Report
         "ct_vs_ftheta.csv",
         "Cycle-averaged C_T against f_theta/f_eff for each sea state: markers at the "
         "mean over the realizations run (the members of a realization averaged first), bars "
-        "spanning the min and max of all its runs.");
+        "spanning the min and max of all its runs." +
+            (uneven.empty() ? std::string()
+                            : " Markers over fewer realizations than the others of their sea "
+                              "state, so not alike in noise: " +
+                                  render::xml_escape(uneven) + "."));
   }
 
   // LEV-model curves (written by the study from solver/lev_model).
@@ -500,7 +510,14 @@ static fs::path build_report(const fs::path& dir, const ReportOptions& o, Report
         << "</td></tr>\n";
       csv << ss << "," << st << "," << bf << "," << best << "," << bk << "," << kstar << "\n";
     }
-    t << "</table><p>Data: <a href=\"design.csv\">design.csv</a>.</p>\n";
+    t << "</table><p>Data: <a href=\"design.csv\">design.csv</a>.";
+    for (const auto& ss : sea_states) {
+      const std::string fewer = fewer_realizations(by[ss], realization_of);
+      if (!fewer.empty())
+        t << " " << render::xml_escape(ss) << "'s optimum is chosen among tunings of unequal "
+          << "ensembles: f_theta/f_eff = " << render::xml_escape(fewer) << ".";
+    }
+    t << "</p>\n";
     sink.text(out / "design.csv", csv.str());
     body << t.str();
   }

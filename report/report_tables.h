@@ -2,10 +2,12 @@
 // The CSV and number readers the report's sections share (a study's summary.csv, its sea
 // states' spectra): forgiving by design, a missing file is an empty table, a missing or
 // malformed cell NaN, since the report shows what a study has and says what it lacks.
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <set>
 #include <sstream>
 #include <string>
 #include <utility>
@@ -97,6 +99,38 @@ auto best_tuning(const PerTuning& per, CT ct, Realization realization)
     }
   }
   return {best, best_mean};
+}
+
+// How many distinct realizations `runs` cover (perturbed members of one count once).
+template <class Runs, class Realization>
+int realization_count(const Runs& runs, Realization realization) {
+  std::set<int> seen;
+  for (const auto& run : runs)
+    seen.insert(realization(run));
+  return static_cast<int>(seen.size());
+}
+
+// The tunings of `per` (f_theta/f_eff -> its runs) that cover fewer realizations than the
+// best-covered one, as text for a caption: "3 (1 of 3 realizations), 8 (2 of 3)"; empty where
+// every tuning covers as many. A mean over fewer realizations is a noisier number (SS2's three
+// spread by ±5 %), so a curve or a peak search across such tunings compares unlike means and
+// has to say so.
+template <class PerTuning, class Realization>
+std::string fewer_realizations(const PerTuning& per, Realization realization) {
+  int most = 0;
+  for (const auto& [f, runs] : per)
+    most = std::max(most, realization_count(runs, realization));
+  std::ostringstream s;
+  bool first = true;
+  for (const auto& [f, runs] : per) {
+    const int n = realization_count(runs, realization);
+    if (n == most)
+      continue;
+    s << (first ? "" : ", ") << f << " (" << n << " of " << most
+      << (first ? " realizations)" : ")");
+    first = false;
+  }
+  return s.str();
 }
 
 // A number for a table or caption at `prec` significant digits; "–" for NaN.

@@ -156,11 +156,8 @@ StudyStanding read_study_standing(const fs::path& dir) {
           list, [](const Run& r) { return r.theta0; }, realization);
       best.St_w = list.front().St_w;
       best.lev_theta0_opt = list.front().lev;
-      std::vector<int> distinct;
-      for (const Run& r : list)
-        if (std::find(distinct.begin(), distinct.end(), r.realization) == distinct.end())
-          distinct.push_back(r.realization);
-      best.realizations = static_cast<int>(distinct.size());
+      best.realizations = realization_count(list, realization);
+      best.fewer = fewer_realizations(per, realization);
       best.runs = static_cast<int>(list.size());
       auto [lo, hi] = std::minmax_element(list.begin(), list.end(),
                                           [](const Run& a, const Run& b) { return a.CT < b.CT; });
@@ -294,6 +291,20 @@ ValidationSection validation_section(const StudyStanding& study,
        "peak</th><th>peak mean C_T (min – max)</th><th>paper</th><th>ratio</th><th>theta0 "
        "(rad)</th><th>LEV theta0,opt</th></tr>\n"
     << table.str() << "</table>\n";
+  std::ostringstream uneven;
+  auto uneven_notes = [&](const StudyStanding& s) {
+    for (const StudyPeak& p : s.peaks)
+      if (!p.fewer.empty())
+        uneven << (uneven.str().empty() ? "" : "; ") << esc(s.label()) << ", " << esc(p.sea_state)
+               << ": f_theta/f_eff = " << esc(p.fewer);
+  };
+  uneven_notes(study);
+  for (const StudyStanding& o : others)
+    uneven_notes(o);
+  if (!uneven.str().empty())
+    h << "<p>Tunings that cover fewer realizations than the others of their sea "
+         "state, so that the peak search compares means over unlike ensembles: "
+      << uneven.str() << ".</p>\n";
   // 2b. perturbed members
   std::ostringstream members;
   auto member_rows = [&](const StudyStanding& s) {

@@ -39,6 +39,9 @@ struct StudyPeak {
   double lev_theta0_opt = NAN;
   int realizations = 0; // distinct realizations at that tuning
   int runs = 0;         // its runs: more than realizations where members were run
+  // The sea state's tunings that cover fewer realizations than the best-covered one
+  // (fewer_realizations); empty where all cover as many, so the peak compares like with like.
+  std::string fewer;
 };
 // The perturbed members of one realization at one tuning (`wap study`'s initial_angles): how
 // far a run's one-period mean moves when only its initial state does. A grid change of one

@@ -63,6 +63,7 @@ TEST(ValidationSection, PeaksPerSeaStateAgainstThePaper) {
   EXPECT_NEAR(p.CT_max, 0.30, 1e-6);
   EXPECT_NEAR(p.theta0, 0.35, 1e-6);
   EXPECT_EQ(p.realizations, 2);
+  EXPECT_TRUE(p.fewer.empty()) << p.fewer; // both tunings cover R1 and R2
   EXPECT_DOUBLE_EQ(paper_peak_ct(p.St_w), 0.44);
   EXPECT_TRUE(std::isnan(paper_peak_ct(0.3)));
 
@@ -78,6 +79,7 @@ TEST(ValidationSection, PeaksPerSeaStateAgainstThePaper) {
   EXPECT_EQ(v.figure.series.back().label, "O-grid 256 round x 253 across, upwind3 flux");
   EXPECT_NEAR(v.figure.series[1].y[0], 0.9 * 0.28, 1e-6);
   EXPECT_NE(v.csv.find("SS2,0.2279,5,0.28"), std::string::npos) << v.csv;
+  EXPECT_EQ(v.html_before_figure.find("unlike ensembles"), std::string::npos);
   fs::remove_all(d);
   fs::remove_all(coarse);
 }
@@ -154,6 +156,44 @@ TEST(BestTuning, MembersOfARealizationAreAveragedBeforeTheRealizations) {
   ASSERT_NE(it, per.end());
   EXPECT_EQ(it->first, 6.0);
   EXPECT_NEAR(mean, 0.95, 1e-15);
+}
+
+// Tunings that cover fewer realizations than the best-covered one are named, with how many of
+// how many; members of one realization count once, and a NaN run still names its realization.
+TEST(BestTuning, TuningsOfFewerRealizationsAreNamed) {
+  const std::map<double, std::vector<TestRun>> per = {{3, {{0.20, 1}}},
+                                                      {4, {{0.3, 1}, {0.31, 1}, {0.25, 2}}},
+                                                      {5, {{0.25, 1}, {0.27, 2}, {0.26, 3}}},
+                                                      {6, {{0.27, 1}, {0.25, 3}}}};
+  EXPECT_EQ(realization_count(per.at(4), realization_of), 2);
+  EXPECT_EQ(fewer_realizations(per, realization_of),
+            "3 (1 of 3 realizations), 4 (2 of 3), 6 (2 of 3)");
+  const std::map<double, std::vector<TestRun>> even = {{3, {{0.2, 1}, {0.3, 2}}},
+                                                       {5, {{0.2, 2}, {NAN, 1}}}};
+  EXPECT_EQ(fewer_realizations(even, realization_of), "");
+}
+
+// A study whose f 3 lost its R2: the peak table's page says the peak search compares a
+// one-realization mean with a two-realization one.
+TEST(ValidationSection, APeakAmongUnevenTuningsIsFlagged) {
+  const fs::path d = fake_study("wap_validation_uneven", 256, 1.0);
+  std::ifstream in(d / "summary.csv");
+  std::string line, csv;
+  while (std::getline(in, line))
+    if (line.rfind("SS2_bimodal_f3_R2,", 0) != 0)
+      csv += line + "\n";
+  in.close();
+  write(d / "summary.csv", csv);
+  const StudyStanding s = read_study_standing(d);
+  ASSERT_EQ(s.peaks.size(), 1u);
+  EXPECT_EQ(s.peaks[0].fewer, "3 (1 of 2 realizations)");
+  const ValidationSection v = validation_section(s, {}, {});
+  EXPECT_NE(v.html_before_figure.find("unlike ensembles: O-grid 256 round x 253 across, "
+                                      "upwind3 flux, SS2: f_theta/f_eff = 3 (1 of 2 "
+                                      "realizations)."),
+            std::string::npos)
+      << v.html_before_figure;
+  fs::remove_all(d);
 }
 
 // SS3 f6: R1 run as three members (initial angles 0, 1e-6, -1e-6), R2 once. The peak is the
