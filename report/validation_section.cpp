@@ -275,10 +275,14 @@ ValidationSection validation_section(const StudyStanding& study,
           << "\n";
     }
   };
+  // this study first, then each --compare'd one: the order of every table's rows
+  auto each_study = [&](const auto& visit) {
+    visit(study);
+    for (const StudyStanding& o : others)
+      visit(o);
+  };
   std::ostringstream table;
-  rows(study, table);
-  for (const StudyStanding& o : others)
-    rows(o, table);
+  each_study([&](const StudyStanding& s) { rows(s, table); });
   h << "<h3>Against the paper</h3><p>Per sea state, the tuning of highest ensemble-mean C_T "
        "among those run (the perturbed members of a realization, where there are any, averaged "
        "before the realizations), the range of its runs, the paper's peak value quoted in its "
@@ -298,9 +302,7 @@ ValidationSection validation_section(const StudyStanding& study,
         uneven << (uneven.str().empty() ? "" : "; ") << esc(s.label()) << ", " << esc(p.sea_state)
                << ": f_theta/f_eff = " << esc(p.fewer);
   };
-  uneven_notes(study);
-  for (const StudyStanding& o : others)
-    uneven_notes(o);
+  each_study(uneven_notes);
   if (!uneven.str().empty())
     h << "<p>Tunings that cover fewer realizations than the others of their sea "
          "state, so that the peak search compares means over unlike ensembles: "
@@ -316,9 +318,7 @@ ValidationSection validation_section(const StudyStanding& study,
               << fmt(m.theta0_mean) << " (" << fmt(m.theta0_min) << " – " << fmt(m.theta0_max)
               << ")</td></tr>\n";
   };
-  member_rows(study);
-  for (const StudyStanding& o : others)
-    member_rows(o);
+  each_study(member_rows);
   if (!members.str().empty())
     h << "<h3>Perturbed members</h3><p>Realizations run several times from initial angles "
          "theta(0) that differ by a few microradians (<code>initial_angles</code> of the "
