@@ -26,8 +26,9 @@ Usage:
   compare_nose_flow.py fields OUT.png T1,T2 --of LABEL=CASE ... --wap LABEL=RUN ... [--motion M]
   compare_nose_flow.py wall OUT.png T1,T2 --of LABEL=CASE ... --wap LABEL=RUN ...
   compare_nose_flow.py circulation T1,T2 --of LABEL=CASE ... --wap LABEL=RUN ... [--box x0,x1,y0,y1]
-The last prints the positive and negative circulation, the peak vorticity and the enstrophy in
-a body-frame box outside the foil (for fields sampled finely enough to resolve the wall's layer).
+The last prints the positive and negative circulation, the peak vorticity, the enstrophy and
+the centre of the strongest counter-clockwise core (core+ x y) in a body-frame box outside the
+foil (for fields sampled finely enough to resolve the wall's layer).
 Needs numpy, matplotlib and VTK's Python module (Debian: python3-vtk9).
 """
 import argparse
@@ -167,8 +168,11 @@ def plot_fields(args, motion, times):
     import matplotlib.pyplot as plt
     x0, x1, y0, y1 = args.box
     cols = solutions(args)
-    fig, axes = plt.subplots(len(times), len(cols), figsize=(3.6 * len(cols), 2.6 * len(times)),
-                             squeeze=False)
+    # rows as tall as the box's aspect needs (a long box along the chord would otherwise leave
+    # most of each row blank), with room for the title and the ticks
+    row = min(2.6, 3.6 * (y1 - y0) / (x1 - x0) + 0.7)
+    fig, axes = plt.subplots(len(times), len(cols),
+                             figsize=(3.6 * len(cols), row * len(times) + 0.4), squeeze=False)
     s = np.linspace(0, 2 * np.pi, 400)
     vmax = args.vmax
     for r, t in enumerate(times):
@@ -189,7 +193,7 @@ def plot_fields(args, motion, times):
             ax.set_aspect('equal')
             ax.set_title('%s, t = %.3f' % (label, shown), fontsize=9)
             ax.tick_params(labelsize=7)
-    fig.suptitle('vorticity at the nose, body frame (colour range +-%g)' % vmax, fontsize=10)
+    fig.suptitle('vorticity, body frame (colour range +-%g)' % vmax, fontsize=10)
     fig.tight_layout()
     fig.savefig(args.out, dpi=110)
     print('wrote', args.out)
@@ -231,10 +235,23 @@ def circulation(args, motion, times):
             bx, by, w, area, shown = (foam_cells if kind == 'of' else wap_cells)(path, t, motion)
             bx, by, w, area = bx.ravel(), by.ravel(), w.ravel(), area.ravel()
             k = (bx > x0) & (bx < x1) & (by > y0) & (by < y1) & np.isfinite(w) & outside_foil(bx, by)
-            wk, ak = w[k], area[k]
-            print('t %.3f %-16s Gamma+ %7.4f  Gamma- %7.4f  max |w| %6.0f  enstrophy %7.2f' %
+            wk, ak, xk, yk = w[k], area[k], bx[k], by[k]
+            print('t %.3f %-16s Gamma+ %7.4f  Gamma- %7.4f  max |w| %6.0f  enstrophy %7.2f'
+                  '  core+ %s' %
                   (shown, label, np.sum(np.maximum(wk, 0) * ak), np.sum(np.minimum(wk, 0) * ak),
-                   np.max(np.abs(wk)), np.sum(wk * wk * ak)))
+                   np.max(np.abs(wk)), np.sum(wk * wk * ak), positive_core(xk, yk, wk, ak)))
+
+
+def positive_core(x, y, w, area):
+    """Where the box's strongest counter-clockwise vortex is: the centroid of the vorticity at
+    or above half its positive peak (so a weaker blob or a wall layer beside it barely pulls it),
+    body frame. Following it from one time to the next gives the vortex's path and speed."""
+    if w.size == 0 or np.max(w) <= 0:
+        return '- -'
+    core = w >= 0.5 * np.max(w)
+    weight = w[core] * area[core]
+    return '%.4f %.4f' % (np.sum(weight * x[core]) / np.sum(weight),
+                          np.sum(weight * y[core]) / np.sum(weight))
 
 
 def main():

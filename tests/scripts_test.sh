@@ -247,14 +247,22 @@ plus, minus = (float(v) for v in open(d + '/nose/expected').read().split())
 def read(name):
     line = [l for l in open(d + '/' + name) if l.startswith('t ')][0].split()
     return float(line[line.index('Gamma+') + 1]), float(line[line.index('Gamma-') + 1])
+def core(name):
+    line = [l for l in open(d + '/' + name) if l.startswith('t ')][0].split()
+    return line[line.index('core+') + 1:line.index('core+') + 3]
 g1, g2, g3 = read('c1.txt'), read('c2.txt'), read('c3.txt')
 ok = abs(plus - 0.1) < 0.01 and abs(g1[0] - plus) < 1e-3 and g1[1] == 0.0
 ok = ok and abs(g2[0] - plus) < 1e-3 and abs(g2[1] - minus) < 1e-3 and minus < -0.02
 ok = ok and g3 == (0.0, 0.0)
-print(plus, minus, g1, g2, g3)
+# the positive block's centre, (0.2, -0.15) in the body frame, to the cells' rounding; a box
+# with no positive vorticity has no core
+k1, k2, k3 = core('c1.txt'), core('c2.txt'), core('c3.txt')
+ok = ok and abs(float(k1[0]) - 0.2) < 0.006 and abs(float(k1[1]) + 0.15) < 0.006
+ok = ok and k2 == k1 and k3 == ['-', '-']
+print(plus, minus, g1, g2, g3, k1, k2, k3)
 sys.exit(0 if ok else 1)
 PY
-  check "compare_nose_flow: circulation of body-frame blobs through the pose and the pivot shift" $?
+  check "compare_nose_flow: circulation and core centre of body-frame blobs through the pose and the pivot shift" $?
 else
   echo "skip compare_nose_flow (no numpy)"
 fi
