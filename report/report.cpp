@@ -6,6 +6,7 @@
 #include "markup.h"
 #include "page_template.h"
 #include "report_tables.h"
+#include "run_facts.h"
 #include "validation_section.h"
 
 #include <algorithm>
@@ -541,14 +542,12 @@ static fs::path build_report(const fs::path& dir, const ReportOptions& o, Report
                                ? m["coupling"]["scheme"].get<std::string>() + " (" +
                                      fmt(m["coupling"]["mean_iterations"].get<double>()) + ")"
                                : "–";
-    const std::string wall =
-        m.contains("performance") ? fmt(m["performance"]["wall_s"].get<double>(), 4) : "–";
     facts << "<tr><td>" << render::xml_escape(r.id) << "</td><td>" << render::xml_escape(r.status)
           << "</td><td>" << (m.contains("preset") ? m["preset"].get<std::string>() : "–")
-          << "</td><td>" << grid << "</td><td>" << g("dx") << "</td><td>"
+          << "</td><td>" << grid << "</td><td>" << spacing_cell(m) << "</td><td>"
           << (m.contains("dt") ? fmt(m["dt"].get<double>(), 3) : "–") << "</td><td>" << g("steps")
           << "</td><td>" << it << "</td><td>" << g("n_cycles") << "</td><td>" << fmt(r.CT)
-          << "</td><td>" << fmt(r.theta0) << "</td><td>" << wall << "</td></tr>\n";
+          << "</td><td>" << fmt(r.theta0) << "</td><td>" << wall_time_cell(m) << "</td></tr>\n";
     if (m.contains("warnings"))
       for (const auto& w : m["warnings"])
         warnings.push_back(r.id + ": " + w.get<std::string>());
@@ -564,8 +563,9 @@ static fs::path build_report(const fs::path& dir, const ReportOptions& o, Report
   }
 
   std::ostringstream content;
-  content << "<p>" << rows.size() << " cases (" << sea_states.size()
-          << " sea states). All quantities non-dimensional (C, U, C/U) unless stated. Figures "
+  content << "<p>" << rows.size() << (rows.size() == 1 ? " case (" : " cases (")
+          << sea_states.size() << (sea_states.size() == 1 ? " sea state" : " sea states")
+          << "). All quantities non-dimensional (C, U, C/U) unless stated. Figures "
              "are named by their label in the paper's source.</p>\n"
           << validation_html << body.str() << facts.str();
   const std::string html = report_page(render::xml_escape(dir.filename().string()), content.str());

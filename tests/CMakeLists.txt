@@ -32,6 +32,7 @@ set(WAP_TEST_SOURCES
   render/test_chart_svg.cpp
   report/test_page_template.cpp
   report/test_validation_section.cpp
+  report/test_run_facts.cpp
 )
 add_executable(wap_tests ${WAP_TEST_SOURCES})
 target_include_directories(wap_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -434,6 +434,8 @@ int run_wap(const CaseConfig& c, const fs::path& out, const RunControl& control)
   m["performance"] = {
       {"wall_s", wall},
       {"timed_steps", timed_steps},
+      // where this session began: 0 from rest, else the step of the checkpoint it resumed at
+      {"steps_at_start", steps_at_start},
       // this session's (a resumed run counts anew), like the wall time
       {"pressure_iterations_per_fluid_step",
        fluid_steps > 0 ? double(flow.pressure_iterations()) / double(fluid_steps) : 0.0},

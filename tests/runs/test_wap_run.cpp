@@ -299,6 +299,9 @@ TEST(WapRun, BodyFittedRunResumesByteIdentical) {
   const long long resumed = std::stoll(log.substr(at + 16));
   EXPECT_GT(resumed, 0);
   EXPECT_EQ(split, whole - resumed);
+  // and says where it began, for the report's wall-time cell; a run from rest began at 0
+  EXPECT_EQ(perf("split")["steps_at_start"].get<long long>(), resumed);
+  EXPECT_EQ(perf("whole")["steps_at_start"].get<long long>(), 0);
   const auto rows = timeseries_rows(base / "whole");
   ASSERT_FALSE(rows.empty());
   for (const auto& r : rows)
