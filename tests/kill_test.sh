@@ -28,8 +28,8 @@ TOML
 same() { # run dir A, run dir B
   cmp -s "$1/timeseries.csv" "$2/timeseries.csv" && cmp -s "$1/fields.pvd" "$2/fields.pvd" &&
     diff -rq "$1/fields" "$2/fields" > /dev/null && diff -rq "$1/body" "$2/body" > /dev/null &&
-    diff <(grep -v -e wall_s -e timed_steps -e ns_per_cell -e '"threads"' -e pressure_iterations -e substeps_per_step "$1/metrics.json") \
-         <(grep -v -e wall_s -e timed_steps -e ns_per_cell -e '"threads"' -e pressure_iterations -e substeps_per_step "$2/metrics.json") > /dev/null
+    diff <(grep -v -e wall_s -e timed_steps -e steps_at_start -e ns_per_cell -e '"threads"' -e pressure_iterations -e substeps_per_step "$1/metrics.json") \
+         <(grep -v -e wall_s -e timed_steps -e steps_at_start -e ns_per_cell -e '"threads"' -e pressure_iterations -e substeps_per_step "$2/metrics.json") > /dev/null
 }
 "$WAP" run "$tmp/case.toml" --out "$tmp/ref" --threads 1 > /dev/null 2>&1
 check "reference run" $?
