@@ -528,6 +528,8 @@ static fs::path build_report(const fs::path& dir, const ReportOptions& o, Report
   facts << "<h2 id=\"facts\">Run facts</h2><table><tr><th>case</th><th>status</th><th>preset</th>"
            "<th>grid</th><th>dx</th><th>dt</th><th>steps</th><th>coupling (mean it.)</th>"
            "<th>cycles</th><th>mean C_T</th><th>theta0</th><th>wall (s)</th></tr>\n";
+  bool any_ogrid = false;
+  std::vector<std::string> resumed; // "case at step N", for the note under the table
   for (const Row& r : rows) {
     nlohmann::json m;
     std::ifstream in(dir / "runs" / r.id / "metrics.json");
@@ -548,11 +550,25 @@ static fs::path build_report(const fs::path& dir, const ReportOptions& o, Report
           << (m.contains("dt") ? fmt(m["dt"].get<double>(), 3) : "–") << "</td><td>" << g("steps")
           << "</td><td>" << it << "</td><td>" << g("n_cycles") << "</td><td>" << fmt(r.CT)
           << "</td><td>" << fmt(r.theta0) << "</td><td>" << wall_time_cell(m) << "</td></tr>\n";
+    if (m.value("solver", "") == "ogrid")
+      any_ogrid = true;
+    if (const long long at = resumed_at_step(m); at > 0)
+      resumed.push_back(render::xml_escape(r.id) + " at step " + std::to_string(at));
     if (m.contains("warnings"))
       for (const auto& w : m["warnings"])
         warnings.push_back(r.id + ": " + w.get<std::string>());
   }
-  facts << "</table>\n<p>wap " << render::xml_escape(o.version)
+  facts << "</table>\n";
+  if (any_ogrid)
+    facts << "<p>ξ: for a body-fitted O-grid run, dx is its first spacing across the wall in the "
+             "elliptic coordinate (ogrid.wall_spacing), not a cell size.</p>\n";
+  if (!resumed.empty()) {
+    facts << "<p>†: resumed, so the wall time is that of its last part only (";
+    for (std::size_t i = 0; i < resumed.size(); ++i)
+      facts << (i ? "; " : "") << resumed[i];
+    facts << ").</p>\n";
+  }
+  facts << "<p>wap " << render::xml_escape(o.version)
         << ". Each case's resolved recipe is runs/&lt;case&gt;/case.toml.</p>\n";
   warnings.insert(warnings.end(), sink.notes.begin(), sink.notes.end());
   if (!warnings.empty()) {
