@@ -550,8 +550,7 @@ static fs::path build_report(const fs::path& dir, const ReportOptions& o, Report
           << (m.contains("dt") ? fmt(m["dt"].get<double>(), 3) : "–") << "</td><td>" << g("steps")
           << "</td><td>" << it << "</td><td>" << g("n_cycles") << "</td><td>" << fmt(r.CT)
           << "</td><td>" << fmt(r.theta0) << "</td><td>" << wall_time_cell(m) << "</td></tr>\n";
-    if (m.value("solver", "") == "ogrid")
-      any_ogrid = true;
+    any_ogrid = any_ogrid || is_ogrid(m);
     if (const long long at = resumed_at_step(m); at > 0)
       resumed.push_back(render::xml_escape(r.id) + " at step " + std::to_string(at));
     if (m.contains("warnings"))

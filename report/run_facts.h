@@ -7,6 +7,11 @@
 
 namespace wap::report {
 
+// A body-fitted O-grid run: its spacing and its step count read differently (below).
+inline bool is_ogrid(const nlohmann::json& m) {
+  return m.value("solver", "") == "ogrid";
+}
+
 // The step a run's last session began at: 0 from rest. The clock starts anew on --resume, so
 // a resumed run's wall time is its last part's only.
 inline long long resumed_at_step(const nlohmann::json& m) {
@@ -18,7 +23,7 @@ inline long long resumed_at_step(const nlohmann::json& m) {
   // Metrics written before steps_at_start existed: an O-grid run counts exactly this session's
   // steps in timed_steps, so the difference is where it resumed (a Cartesian run counts fluid
   // solves there, which sub-iterations multiply: no such reading).
-  if (m.value("solver", "") == "ogrid" && p.contains("timed_steps") && m.contains("steps"))
+  if (is_ogrid(m) && p.contains("timed_steps") && m.contains("steps"))
     return m["steps"].get<long long>() - p["timed_steps"].get<long long>();
   return 0;
 }
@@ -37,7 +42,7 @@ inline std::string spacing_cell(const nlohmann::json& m) {
   if (!m.contains("dx"))
     return "–";
   const std::string dx = fmt(m["dx"].get<double>());
-  return m.value("solver", "") == "ogrid" ? "ξ " + dx : dx;
+  return is_ogrid(m) ? "ξ " + dx : dx;
 }
 
 } // namespace wap::report

@@ -25,11 +25,15 @@ t_end = 4.0
 checkpoint_every = 20
 fields_every = 0.25
 TOML
+# metrics.json less this session's timings, which differ between runs by nature
+results() {
+  grep -v -e wall_s -e timed_steps -e steps_at_start -e ns_per_cell -e '"threads"' \
+    -e pressure_iterations -e substeps_per_step "$1/metrics.json"
+}
 same() { # run dir A, run dir B
   cmp -s "$1/timeseries.csv" "$2/timeseries.csv" && cmp -s "$1/fields.pvd" "$2/fields.pvd" &&
     diff -rq "$1/fields" "$2/fields" > /dev/null && diff -rq "$1/body" "$2/body" > /dev/null &&
-    diff <(grep -v -e wall_s -e timed_steps -e steps_at_start -e ns_per_cell -e '"threads"' -e pressure_iterations -e substeps_per_step "$1/metrics.json") \
-         <(grep -v -e wall_s -e timed_steps -e steps_at_start -e ns_per_cell -e '"threads"' -e pressure_iterations -e substeps_per_step "$2/metrics.json") > /dev/null
+    diff <(results "$1") <(results "$2") > /dev/null
 }
 "$WAP" run "$tmp/case.toml" --out "$tmp/ref" --threads 1 > /dev/null 2>&1
 check "reference run" $?

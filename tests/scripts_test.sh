@@ -244,11 +244,13 @@ PY
 import sys
 d = sys.argv[1]
 plus, minus = (float(v) for v in open(d + '/nose/expected').read().split())
+def tokens(name):
+    return [l for l in open(d + '/' + name) if l.startswith('t ')][0].split()
 def read(name):
-    line = [l for l in open(d + '/' + name) if l.startswith('t ')][0].split()
+    line = tokens(name)
     return float(line[line.index('Gamma+') + 1]), float(line[line.index('Gamma-') + 1])
 def core(name):
-    line = [l for l in open(d + '/' + name) if l.startswith('t ')][0].split()
+    line = tokens(name)
     return line[line.index('core+') + 1:line.index('core+') + 3]
 g1, g2, g3 = read('c1.txt'), read('c2.txt'), read('c3.txt')
 ok = abs(plus - 0.1) < 0.01 and abs(g1[0] - plus) < 1e-3 and g1[1] == 0.0
