@@ -350,4 +350,36 @@ if python3 -c 'import numpy, matplotlib' 2> /dev/null; then
   check "run_files: member_divergence refuses the same runs" $?
 fi
 
+# openfoam_vortex_start.py on a three-cell case: at the centre the free stream alone; at r0 to
+# the right of a vortex of circulation 2 pi (r0 = 1) the speed is (1 - e^-1) upwards, added to
+# U_inf; far away G/(2 pi r) = 0.01 at r = 100 above it, against the stream. A second run is
+# refused (the field is no longer uniform), and so is a binary C.
+mkdir -p "$tmp/ofv/0"
+cat > "$tmp/ofv/0/C" << 'EOF'
+internalField   nonuniform List<vector>
+3
+(
+(0.5 0.25 0.05)
+(1.5 0.25 0.05)
+(0.5 100.25 0.05)
+)
+;
+EOF
+printf 'dimensions [0 1 -1 0 0 0 0];\ninternalField   uniform (2 0 0);\nboundaryField\n{\n}\n' > "$tmp/ofv/0/U"
+python3 "$src/scripts/openfoam_vortex_start.py" "$tmp/ofv" --x 0.5 --y 0.25 --circulation 6.283185307179586 --radius 1 --u-inf 2 > /dev/null
+check "openfoam_vortex_start exit 0" $?
+python3 - "$tmp/ofv/0/U" << 'PY'
+import math, re, sys
+text = open(sys.argv[1]).read()
+rows = [tuple(map(float, r.split())) for r in re.findall(r'\(([-0-9.e ]+)\)', text.split('List<vector>')[1])]
+want = [(2, 0), (2, 1 - math.exp(-1)), (2 - 0.01, 0)]
+ok = len(rows) == 3 and all(abs(r[0] - w[0]) < 1e-9 and abs(r[1] - w[1]) < 1e-9 for r, w in zip(rows, want))
+ok = ok and 'boundaryField' in text and text.count('internalField') == 1
+sys.exit(0 if ok else 1)
+PY
+check "openfoam_vortex_start writes the free stream plus the Lamb-Oseen velocity at each centre" $?
+python3 "$src/scripts/openfoam_vortex_start.py" "$tmp/ofv" --x 0 --y 0 --circulation 1 --radius 1 > /dev/null 2> "$tmp/ofv.err"
+[ $? -ne 0 ] && grep -q "not uniform" "$tmp/ofv.err" && ! grep -q Traceback "$tmp/ofv.err"
+check "openfoam_vortex_start refuses a field it has already written" $?
+
 exit $fail

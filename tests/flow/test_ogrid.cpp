@@ -525,6 +525,59 @@ TEST(OGridFlow, CoarseReplayOfThePassiveRunFollowsTheReference) {
   std::filesystem::remove_all(out);
 }
 
+// The time of the largest value of `column` in [t0, t1].
+double time_of_peak(const History& h, const std::string& column, double t0, double t1) {
+  const std::vector<double>& v = h.columns.at(column);
+  double best = -1e300, at = 0.0;
+  for (std::size_t k = 0; k < h.t.size(); ++k)
+    if (h.t[k] >= t0 && h.t[k] <= t1 && v[k] > best) {
+      best = v[k];
+      at = h.t[k];
+    }
+  return at;
+}
+
+// The shipped vortex-along-the-wall case (a vortex 0.045 C under the fixed foil, drawing a
+// secondary layer off the wall, passing the trailing edge at t ~ 0.94), coarsened to 160 round,
+// against the OpenFOAM reference that starts from the same analytic flow. At 512 round (the
+// case as shipped) wap is 2.3 / 5.8 % rms from it in C_L / C_M, and 512 -> 768 round changes
+// C_M by 3.6 %: both solvers converge together on this flow (docs/validation.md, "Twenty-ninth
+// session"). Here, at 160 round: 11 % / 31 % rms, correlation 0.95 / 0.90, and the moment's
+// peak 0.05 late (0.984 against 0.935; 256 / 384 / 512 / 768 round: 0.953 / 0.939 / 0.935 /
+// 0.931).
+TEST(OGridFlow, CoarseVortexAlongTheWallFollowsTheReference) {
+  const std::string dir = std::string(WAP_SOURCE_DIR) + "/cases/validation/";
+  CaseConfig c = load_case(dir + "vortex_wall.toml");
+  ASSERT_TRUE(c.flow);
+  EXPECT_EQ(c.flow->solver, "ogrid");
+  c.flow->ogrid.around = 160;
+  c.flow->ogrid.wall_spacing = 2e-3;
+  c.flow->ogrid.growth = 1.06;
+  c.flow->ogrid.far_field = 10.0;
+  c.flow->fields_every = 0.0;
+  const std::filesystem::path out =
+      std::filesystem::temp_directory_path() / ("wap_vortex_wall_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(out);
+  ASSERT_EQ(run_prescribed(c, out, {}), 0);
+  const History run = read_history((out / "timeseries.csv").string());
+  const History ref = read_history(dir + "reference/vortex_wall_openfoam_768x119.csv");
+  const HistoryComparison cmp = compare_histories(run, ref, 0.1, 1.6);
+  ASSERT_EQ(cmp.quantities.size(), 3u);
+  for (const QuantityComparison& q : cmp.quantities) {
+    print_comparison(q);
+    SCOPED_TRACE(q.name);
+    EXPECT_GT(q.correlation, q.name == "CM" ? 0.85 : 0.93);
+    EXPECT_LT(q.rel_rms_diff, q.name == "CM" ? 0.4 : 0.15);
+    EXPECT_LT(std::abs(q.amplitude_error()), 0.06);
+  }
+  // The vortex reaches the trailing edge when it does in the reference.
+  const double peak = time_of_peak(run, "CM", 0.7, 1.2), peak_ref = time_of_peak(ref, "CM", 0.7, 1.2);
+  std::printf("C_M peak at t = %.3f (reference %.3f)\n", peak, peak_ref);
+  EXPECT_NEAR(peak_ref, 0.94, 0.02);
+  EXPECT_NEAR(peak, peak_ref, 0.06);
+  std::filesystem::remove_all(out);
+}
+
 // A Lamb-Oseen vortex added to the initial flow is carried by the free stream: a vortex 1 C
 // above the foil (which hardly deflects it) travels 1 C in a time unit, keeps its height and
 // its circulation (cases/validation/vortex_foil.toml is the close pass).
