@@ -39,6 +39,8 @@ import xml.etree.ElementTree as ET
 
 import numpy as np
 
+import foam_ascii
+
 DEFAULT_MOTION = os.path.join(os.path.dirname(os.path.abspath(__file__)), '..', 'cases',
                               'validation', 'replay_ss2_r1_f5_motion.txt')
 PIVOT, A, B = 0.1, 0.5, 0.04  # the shipped foil: pivot 0.1 C behind the nose, 25:2 ellipse
@@ -60,27 +62,12 @@ class Motion:
         return c * dx + s * dy, -s * dx + c * dy
 
 
-def foam_list(text, start):
-    """The nonuniform List after `start` in an ascii OpenFOAM field: (n,) or (n, 3)."""
-    m = re.compile(r'List<\w+>\s*\n?(\d+)\s*\n\(\n').search(text, start)
-    if not m:
-        raise ValueError('no nonuniform list (is the field ascii? see foamFormatConvert)')
-    n = int(m.group(1))
-    lines = text[m.end():].split('\n', n)[:n]
-    if lines[0].startswith('('):
-        return np.array([[float(v) for v in l.strip('()').split()] for l in lines])
-    return np.array([float(l) for l in lines])
-
-
 def foam_internal(path):
-    text = open(path).read()
-    m = re.search(r'^(internalField|value)\s', text, re.M)
-    return foam_list(text, m.start())
+    return np.array(foam_ascii.internal_field(path))
 
 
 def foam_patch(path, patch='foil'):
-    text = open(path).read()
-    return foam_list(text, text.index('\n    ' + patch + '\n'))
+    return np.array(foam_ascii.patch_field(path, patch))
 
 
 def time_dir(case, t):

@@ -23,26 +23,20 @@ import math
 import re
 import sys
 
-HEADER = re.compile(r'internalField\s+nonuniform\s+List<vector>\s*(\d+)\s*\(')
+import foam_ascii
+
 UNIFORM = re.compile(r'internalField\s+uniform\s+\([^)]*\)\s*;')
 
 
 def cell_centres(path):
     try:
-        text = open(path).read()
-    except UnicodeDecodeError:
-        sys.exit(f'{path}: not ascii (set writeFormat ascii in system/controlDict, then rerun '
-                 'postProcess -func writeCellCentres -time 0)')
-    except OSError as e:
-        sys.exit(f'{path}: {e.strerror} (run postProcess -func writeCellCentres -time 0)')
-    m = HEADER.search(text)
-    if not m:
-        sys.exit(f'{path}: no nonuniform internalField of vectors')
-    n = int(m.group(1))
-    points = re.findall(r'\(([^()]+)\)', text[m.end():])[:n]
-    if len(points) != n:
-        sys.exit(f'{path}: {len(points)} cell centres where the header says {n}')
-    return [tuple(float(v) for v in p.split()[:2]) for p in points]
+        points = foam_ascii.internal_field(
+            path, ' (run postProcess -func writeCellCentres -time 0 with writeFormat ascii)')
+    except foam_ascii.FoamFormatError as e:
+        sys.exit(str(e))
+    if not points or not all(isinstance(p, tuple) and len(p) >= 2 for p in points):
+        sys.exit(f'{path}: its internalField is not a list of vectors')
+    return [p[:2] for p in points]
 
 
 def velocity(x, y, a):

@@ -382,4 +382,11 @@ python3 "$src/scripts/openfoam_vortex_start.py" "$tmp/ofv" --x 0 --y 0 --circula
 [ $? -ne 0 ] && grep -q "not uniform" "$tmp/ofv.err" && ! grep -q Traceback "$tmp/ofv.err"
 check "openfoam_vortex_start refuses a field it has already written" $?
 
+mkdir -p "$tmp/ofb/0"
+printf 'internalField   nonuniform List<vector> 1(\xff\xfe\x00\x01);\n' > "$tmp/ofb/0/C"
+printf 'internalField   uniform (1 0 0);\n' > "$tmp/ofb/0/U"
+python3 "$src/scripts/openfoam_vortex_start.py" "$tmp/ofb" --x 0 --y 0 --circulation 1 --radius 1 > /dev/null 2> "$tmp/ofb.err"
+[ $? -ne 0 ] && grep -q "0/C: not ascii" "$tmp/ofb.err" && ! grep -q Traceback "$tmp/ofb.err"
+check "openfoam_vortex_start refuses a binary C, naming it" $?
+
 exit $fail

@@ -52,6 +52,39 @@ void print_comparison(const QuantityComparison& q) {
               q.name.c_str(), q.mean, q.mean_ref, q.rms, q.rms_ref, q.amplitude, q.amplitude_ref,
               q.correlation, q.rel_rms_diff);
 }
+
+std::string validation_dir() {
+  return std::string(WAP_SOURCE_DIR) + "/cases/validation/";
+}
+
+// A shipped validation case (cases/validation/NAME.toml) run through run.cpp's O-grid path on
+// the coarse grid `grid`, into a temporary directory that the caller removes (the replay's test
+// reads its field files afterwards).
+struct CoarseCaseRun {
+  CaseConfig config;
+  std::filesystem::path dir;
+  History history;
+  int status = -1; // run_prescribed's; stays -1 when the case is not an O-grid flow
+};
+CoarseCaseRun run_coarsened_case(const std::string& name, const OGridSpec& grid,
+                                 void (*adjust)(CaseConfig&)) {
+  CoarseCaseRun r;
+  r.config = load_case(validation_dir() + name + ".toml");
+  if (!r.config.flow || r.config.flow->solver != "ogrid")
+    return r;
+  r.config.flow->ogrid.around = grid.around;
+  r.config.flow->ogrid.wall_spacing = grid.wall_spacing;
+  r.config.flow->ogrid.growth = grid.growth;
+  r.config.flow->ogrid.far_field = grid.far_field;
+  adjust(r.config);
+  r.dir =
+      std::filesystem::temp_directory_path() / ("wap_" + name + "_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(r.dir);
+  r.status = run_prescribed(r.config, r.dir, {});
+  if (r.status == 0)
+    r.history = read_history((r.dir / "timeseries.csv").string());
+  return r;
+}
 // Calls f(k, X, area) for every interior node within `radius` of `c` (lab frame, body at rest).
 template <class F> void for_nodes_near(const OGrid& g, Vec2 c, double radius, F&& f) {
   for (int j = 1; j < g.m(); ++j)
@@ -486,21 +519,15 @@ TEST(OGridFlow, WallProfileIsThePressureTheForcesIntegrate) {
 // first, gentle heave (t in [1, 3.5]; the strong motions after t = 4 need 256 cells round and
 // more, docs/validation.md).
 TEST(OGridFlow, CoarseReplayOfThePassiveRunFollowsTheReference) {
-  const std::string dir = std::string(WAP_SOURCE_DIR) + "/cases/validation/";
-  CaseConfig c = load_case(dir + "replay_ss2_r1_f5.toml");
-  ASSERT_TRUE(c.flow);
-  EXPECT_EQ(c.flow->solver, "ogrid");
-  c.flow->ogrid.around = 96;
-  c.flow->ogrid.wall_spacing = 5e-3;
-  c.flow->ogrid.growth = 1.08;
-  c.flow->ogrid.far_field = 10.0;
-  c.flow->t_end = 3.5;
-  const std::filesystem::path out =
-      std::filesystem::temp_directory_path() / ("wap_replay_" + std::to_string(::getpid()));
-  std::filesystem::remove_all(out);
-  ASSERT_EQ(run_prescribed(c, out, {}), 0);
-  const History run = read_history((out / "timeseries.csv").string());
-  const History ref = read_history(dir + "reference/replay_ss2_r1_f5_openfoam_g1.csv");
+  OGridSpec grid = coarse_spec();
+  grid.around = 96;
+  const CoarseCaseRun r =
+      run_coarsened_case("replay_ss2_r1_f5", grid, [](CaseConfig& c) { c.flow->t_end = 3.5; });
+  ASSERT_EQ(r.status, 0);
+  const CaseConfig& c = r.config;
+  const std::filesystem::path& out = r.dir;
+  const History& run = r.history;
+  const History ref = read_history(validation_dir() + "reference/replay_ss2_r1_f5_openfoam_g1.csv");
   const HistoryComparison cmp = compare_histories(run, ref, 1.0, 3.5);
   ASSERT_EQ(cmp.quantities.size(), 3u);
   for (const QuantityComparison& q : cmp.quantities) {
@@ -546,21 +573,17 @@ double time_of_peak(const History& h, const std::string& column, double t0, doub
 // peak 0.05 late (0.984 against 0.935; 256 / 384 / 512 / 768 round: 0.953 / 0.939 / 0.935 /
 // 0.931).
 TEST(OGridFlow, CoarseVortexAlongTheWallFollowsTheReference) {
-  const std::string dir = std::string(WAP_SOURCE_DIR) + "/cases/validation/";
-  CaseConfig c = load_case(dir + "vortex_wall.toml");
-  ASSERT_TRUE(c.flow);
-  EXPECT_EQ(c.flow->solver, "ogrid");
-  c.flow->ogrid.around = 160;
-  c.flow->ogrid.wall_spacing = 2e-3;
-  c.flow->ogrid.growth = 1.06;
-  c.flow->ogrid.far_field = 10.0;
-  c.flow->fields_every = 0.0;
-  const std::filesystem::path out =
-      std::filesystem::temp_directory_path() / ("wap_vortex_wall_" + std::to_string(::getpid()));
-  std::filesystem::remove_all(out);
-  ASSERT_EQ(run_prescribed(c, out, {}), 0);
-  const History run = read_history((out / "timeseries.csv").string());
-  const History ref = read_history(dir + "reference/vortex_wall_openfoam_768x119.csv");
+  OGridSpec grid;
+  grid.around = 160;
+  grid.wall_spacing = 2e-3;
+  grid.growth = 1.06;
+  grid.far_field = 10.0;
+  const CoarseCaseRun r =
+      run_coarsened_case("vortex_wall", grid, [](CaseConfig& c) { c.flow->fields_every = 0.0; });
+  ASSERT_EQ(r.status, 0);
+  const std::filesystem::path& out = r.dir;
+  const History& run = r.history;
+  const History ref = read_history(validation_dir() + "reference/vortex_wall_openfoam_768x119.csv");
   const HistoryComparison cmp = compare_histories(run, ref, 0.1, 1.6);
   ASSERT_EQ(cmp.quantities.size(), 3u);
   for (const QuantityComparison& q : cmp.quantities) {
@@ -571,7 +594,8 @@ TEST(OGridFlow, CoarseVortexAlongTheWallFollowsTheReference) {
     EXPECT_LT(std::abs(q.amplitude_error()), 0.06);
   }
   // The vortex reaches the trailing edge when it does in the reference.
-  const double peak = time_of_peak(run, "CM", 0.7, 1.2), peak_ref = time_of_peak(ref, "CM", 0.7, 1.2);
+  const double peak = time_of_peak(run, "CM", 0.7, 1.2),
+               peak_ref = time_of_peak(ref, "CM", 0.7, 1.2);
   std::printf("C_M peak at t = %.3f (reference %.3f)\n", peak, peak_ref);
   EXPECT_NEAR(peak_ref, 0.94, 0.02);
   EXPECT_NEAR(peak, peak_ref, 0.06);

@@ -1,0 +1,65 @@
+"""Read ascii OpenFOAM fields with the standard library alone, for the scripts that compare wap
+with the OpenFOAM reference (compare_nose_flow.py) or write its start (openfoam_vortex_start.py).
+
+A field file holds `internalField nonuniform List<T> N ( ... )`, then one entry per boundary
+patch, each a `value nonuniform List<T> M ( ... )` or a uniform value. Scalars come back as a
+list of floats, vectors as a list of tuples of floats. Binary files and missing lists raise
+FoamFormatError, whose message names the file and what to do.
+"""
+import itertools
+import re
+
+LIST = re.compile(r'List<\w+>\s*(\d+)\s*\(')
+VECTOR = re.compile(r'\(([^()]*)\)')
+INTERNAL = re.compile(r'^(internalField|value)\s', re.M)
+
+
+class FoamFormatError(ValueError):
+    pass
+
+
+def read_text(path, hint=''):
+    """The file's text; a binary file or an unreadable one raises FoamFormatError."""
+    try:
+        with open(path) as f:
+            return f.read()
+    except UnicodeDecodeError:
+        raise FoamFormatError(f'{path}: not ascii (set writeFormat ascii in system/controlDict '
+                              f'or run foamFormatConvert){hint}') from None
+    except OSError as e:
+        raise FoamFormatError(f'{path}: {e.strerror}{hint}') from None
+
+
+def read_list(text, start=0, where='field'):
+    """The first nonuniform List at or after `start` in `text`."""
+    m = LIST.search(text, start)
+    if not m:
+        raise FoamFormatError(f'{where}: no nonuniform list')
+    n = int(m.group(1))
+    body = text[m.end():]
+    if body.lstrip().startswith('('):
+        items = [tuple(float(v) for v in g.group(1).split())
+                 for g in itertools.islice(VECTOR.finditer(body), n)]
+    else:
+        items = [float(v) for v in body.split(None, n)[:n]]
+    if len(items) != n:
+        raise FoamFormatError(f'{where}: {len(items)} entries where the header says {n}')
+    return items
+
+
+def internal_field(path, hint=''):
+    """The internalField's values (the first `value` list of a boundary-only file)."""
+    text = read_text(path, hint)
+    m = INTERNAL.search(text)
+    if not m:
+        raise FoamFormatError(f'{path}: no internalField{hint}')
+    return read_list(text, m.start(), path)
+
+
+def patch_field(path, patch):
+    """The values of boundary patch `patch`."""
+    text = read_text(path)
+    k = text.find('\n    ' + patch + '\n')
+    if k < 0:
+        raise FoamFormatError(f'{path}: no patch {patch}')
+    return read_list(text, k, f'{path}, patch {patch}')
