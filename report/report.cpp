@@ -292,6 +292,11 @@ static fs::path build_report(const fs::path& dir, const ReportOptions& o, Report
   for (const Row& r : rows)
     if (r.forcing == "bimodal" && r.status == "finished" && std::isfinite(r.CT))
       by[r.ss][r.f_ratio].push_back(&r);
+  // Per sea state, the tunings run over fewer realizations than its others (empty where all
+  // cover as many): the thrust chart's caption and the design table both say so.
+  std::map<std::string, std::string> fewer_by_sea_state;
+  for (const auto& [ss, per] : by)
+    fewer_by_sea_state[ss] = fewer_realizations(per, realization_of);
   {
     std::ostringstream csv;
     csv << "sea_state,f_ratio,CT_mean,CT_min,CT_max,theta0_mean,theta0_min,theta0_max,St_w,n,"
@@ -326,8 +331,7 @@ static fs::path build_report(const fs::path& dir, const ReportOptions& o, Report
             << realization_count(list, realization_of) << "\n";
       }
       f.series.push_back(s);
-      const std::string fewer = fewer_realizations(by[ss], realization_of);
-      if (!fewer.empty())
+      if (const std::string& fewer = fewer_by_sea_state[ss]; !fewer.empty())
         uneven += (uneven.empty() ? "" : "; ") + ss + " at f_theta/f_eff = " + fewer;
     }
     sink.chart("ct_vs_ftheta", f, "ct_vs_ftheta.png");
@@ -513,8 +517,7 @@ static fs::path build_report(const fs::path& dir, const ReportOptions& o, Report
     }
     t << "</table><p>Data: <a href=\"design.csv\">design.csv</a>.";
     for (const auto& ss : sea_states) {
-      const std::string fewer = fewer_realizations(by[ss], realization_of);
-      if (!fewer.empty())
+      if (const std::string& fewer = fewer_by_sea_state[ss]; !fewer.empty())
         t << " " << render::xml_escape(ss) << "'s optimum is chosen among tunings of unequal "
           << "ensembles: f_theta/f_eff = " << render::xml_escape(fewer) << ".";
     }
@@ -539,6 +542,7 @@ static fs::path build_report(const fs::path& dir, const ReportOptions& o, Report
       } catch (...) {
       }
     auto g = [&](const char* k) { return m.contains(k) ? m[k].dump() : std::string("–"); };
+    const long long resumed_at = resumed_at_step(m);
     const std::string grid = m.contains("nx") ? g("nx") + " x " + g("ny") : "–";
     const std::string it = m.contains("coupling")
                                ? m["coupling"]["scheme"].get<std::string>() + " (" +
@@ -549,10 +553,11 @@ static fs::path build_report(const fs::path& dir, const ReportOptions& o, Report
           << "</td><td>" << grid << "</td><td>" << spacing_cell(m) << "</td><td>"
           << (m.contains("dt") ? fmt(m["dt"].get<double>(), 3) : "–") << "</td><td>" << g("steps")
           << "</td><td>" << it << "</td><td>" << g("n_cycles") << "</td><td>" << fmt(r.CT)
-          << "</td><td>" << fmt(r.theta0) << "</td><td>" << wall_time_cell(m) << "</td></tr>\n";
+          << "</td><td>" << fmt(r.theta0) << "</td><td>" << wall_time_cell(m, resumed_at)
+          << "</td></tr>\n";
     any_ogrid = any_ogrid || is_ogrid(m);
-    if (const long long at = resumed_at_step(m); at > 0)
-      resumed.push_back(render::xml_escape(r.id) + " at step " + std::to_string(at));
+    if (resumed_at > 0)
+      resumed.push_back(render::xml_escape(r.id) + " at step " + std::to_string(resumed_at));
     if (m.contains("warnings"))
       for (const auto& w : m["warnings"])
         warnings.push_back(r.id + ": " + w.get<std::string>());

@@ -30,10 +30,14 @@ inline long long resumed_at_step(const nlohmann::json& m) {
 
 // The run's wall time in seconds, marked † when it is a resumed run's last part only (the
 // table's note says where each began), rather than passed off as the whole run's cost.
-inline std::string wall_time_cell(const nlohmann::json& m) {
+// `resumed_at` is resumed_at_step(m), which the table's note needs too.
+inline std::string wall_time_cell(const nlohmann::json& m, long long resumed_at) {
   if (!m.contains("performance") || !m["performance"].contains("wall_s"))
     return "–";
-  return fmt(m["performance"]["wall_s"].get<double>(), 4) + (resumed_at_step(m) > 0 ? " †" : "");
+  return fmt(m["performance"]["wall_s"].get<double>(), 4) + (resumed_at > 0 ? " †" : "");
+}
+inline std::string wall_time_cell(const nlohmann::json& m) {
+  return wall_time_cell(m, resumed_at_step(m));
 }
 
 // The grid spacing column: the Cartesian cell size, or for the body-fitted O-grid its first
