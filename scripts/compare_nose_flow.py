@@ -109,7 +109,10 @@ def foam_wall(case, t, motion):
 def wap_file(run, t, kind):
     root = ET.parse(os.path.join(run, kind + '.pvd')).getroot()
     best = min(root.iter('DataSet'), key=lambda e: abs(float(e.get('timestep')) - t))
-    return float(best.get('timestep')), os.path.join(run, best.get('file'))
+    shown = float(best.get('timestep'))
+    if abs(shown - t) > 1e-3:  # the panel's title says which; a run still going lacks later files
+        print(f'{run}: no {kind} file at t = {t:g}; the nearest is t = {shown:g}', file=sys.stderr)
+    return shown, os.path.join(run, best.get('file'))
 
 
 def wap_cells(run, t, motion):
