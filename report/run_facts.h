@@ -36,9 +36,6 @@ inline std::string wall_time_cell(const nlohmann::json& m, long long resumed_at)
     return "–";
   return fmt(m["performance"]["wall_s"].get<double>(), 4) + (resumed_at > 0 ? " †" : "");
 }
-inline std::string wall_time_cell(const nlohmann::json& m) {
-  return wall_time_cell(m, resumed_at_step(m));
-}
 
 // The grid spacing column: the Cartesian cell size, or for the body-fitted O-grid its first
 // spacing across the wall in the elliptic coordinate ξ, which is a different thing and is marked.

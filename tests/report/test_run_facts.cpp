@@ -11,11 +11,11 @@ using namespace wap::report;
 TEST(RunFacts, AResumedRunsWallTimeIsMarkedWithWhereItsLastPartBegan) {
   const auto from_rest = nlohmann::json::parse(
       R"({"performance": {"wall_s": 1207.4, "steps_at_start": 0}, "steps": 788167})");
-  EXPECT_EQ(wall_time_cell(from_rest), "1207");
+  EXPECT_EQ(wall_time_cell(from_rest, resumed_at_step(from_rest)), "1207");
   EXPECT_EQ(resumed_at_step(from_rest), 0);
   const auto resumed = nlohmann::json::parse(
       R"({"performance": {"wall_s": 421.581, "steps_at_start": 504000}, "steps": 865813})");
-  EXPECT_EQ(wall_time_cell(resumed), "421.6 †");
+  EXPECT_EQ(wall_time_cell(resumed, resumed_at_step(resumed)), "421.6 †");
   EXPECT_EQ(resumed_at_step(resumed), 504000);
   // metrics written before the key existed: an O-grid run's timed_steps are this session's
   // steps, a Cartesian run's are fluid solves (no reading)
@@ -23,14 +23,15 @@ TEST(RunFacts, AResumedRunsWallTimeIsMarkedWithWhereItsLastPartBegan) {
       R"({"solver": "ogrid", "steps": 865813,
           "performance": {"wall_s": 421.581, "timed_steps": 361813}})");
   EXPECT_EQ(resumed_at_step(old_ogrid), 504000);
-  EXPECT_EQ(wall_time_cell(old_ogrid), "421.6 †");
+  EXPECT_EQ(wall_time_cell(old_ogrid, resumed_at_step(old_ogrid)), "421.6 †");
   const auto old_cartesian = nlohmann::json::parse(
       R"({"solver": "cartesian", "steps": 1000,
           "performance": {"wall_s": 50.0, "timed_steps": 400}})");
   EXPECT_EQ(resumed_at_step(old_cartesian), 0);
-  EXPECT_EQ(wall_time_cell(old_cartesian), "50");
+  EXPECT_EQ(wall_time_cell(old_cartesian, resumed_at_step(old_cartesian)), "50");
   // and a run with no performance block
-  EXPECT_EQ(wall_time_cell(nlohmann::json::parse(R"({"steps": 10})")), "–");
+  const auto bare = nlohmann::json::parse(R"({"steps": 10})");
+  EXPECT_EQ(wall_time_cell(bare, resumed_at_step(bare)), "–");
   EXPECT_EQ(resumed_at_step(nlohmann::json::parse(R"({"steps": 10})")), 0);
 }
 
