@@ -8,6 +8,7 @@
 #include "history_compare.h"
 #include "validation_section.h"
 
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -58,6 +59,31 @@ PitchCoefficients run_pitch_coefficients(const nlohmann::json& m,
     p.moment_scale = number("moment_scale", true);
   p.static_moment = number("static_moment", false);
   return p;
+}
+
+nlohmann::json extremes_json(const Extremes& e) {
+  if (!e.found)
+    return nullptr;
+  return {{"max", e.max}, {"t_max", e.t_max}, {"min", e.min}, {"t_min", e.t_min}};
+}
+
+// "value at t" of one extreme, or a dash where the history has no sample in the window.
+std::string extreme_text(const Extremes& e, bool is_max) {
+  if (!e.found)
+    return "        -          ";
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%8.4f at %-8.4f", is_max ? e.max : e.min,
+                is_max ? e.t_max : e.t_min);
+  return buf;
+}
+
+// The run's extreme minus the reference's, in time: positive when the run's comes later.
+std::string shift_text(const Extremes& a, const Extremes& b, bool is_max) {
+  if (!a.found || !b.found)
+    return "      -";
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%+7.4f", is_max ? a.t_max - b.t_max : a.t_min - b.t_min);
+  return buf;
 }
 
 void write_pitch_figure(const History& run, const History& ref, const PitchCoefficients& p,
@@ -172,7 +198,9 @@ Action add_compare(CLI::App& app) {
                    {"amplitude_ref", q.amplitude_ref},
                    {"amplitude_error", q.amplitude_error()},
                    {"correlation", q.correlation},
-                   {"rel_rms_diff", q.rel_rms_diff}};
+                   {"rel_rms_diff", q.rel_rms_diff},
+                   {"extremes", extremes_json(q.extremes)},
+                   {"extremes_ref", extremes_json(q.extremes_ref)}};
     PitchCoefficients pc;
     PitchResidual self, with_ref;
     if (o->pitch) {
@@ -215,6 +243,17 @@ Action add_compare(CLI::App& app) {
                   q.amplitude, q.amplitude_ref, 100 * q.amplitude_error(), q.correlation,
                   q.rel_rms_diff);
     }
+    std::cout << "  extremes, on each history's own samples (shift: the run's time minus the "
+                 "reference's)\n";
+    std::printf("    qty %-20s  %-20s  %-7s  %-20s  %-20s  %s\n", "max", "(ref)", "shift", "min",
+                "(ref)", "shift");
+    for (const QuantityComparison& q : c.quantities)
+      std::cout << "    " << q.name << std::string(q.name.size() < 3 ? 3 - q.name.size() : 0, ' ')
+                << " " << extreme_text(q.extremes, true) << "  "
+                << extreme_text(q.extremes_ref, true) << "  "
+                << shift_text(q.extremes, q.extremes_ref, true) << "  "
+                << extreme_text(q.extremes, false) << "  " << extreme_text(q.extremes_ref, false)
+                << "  " << shift_text(q.extremes, q.extremes_ref, false) << "\n";
     if (o->pitch) {
       std::printf("  pitch equation I theta'' + c theta' + K theta = C_M on the run's theta(t) "
                   "(I %.4g, c %.4g, K %.4g):\n"

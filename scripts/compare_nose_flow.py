@@ -33,7 +33,6 @@ Needs numpy, matplotlib and VTK's Python module (Debian: python3-vtk9).
 """
 import argparse
 import os
-import re
 import sys
 import xml.etree.ElementTree as ET
 
@@ -91,13 +90,9 @@ def foam_wall(case, t, motion):
     Cf = foam_patch(os.path.join(d, 'C'))
     w = foam_patch(os.path.join(d, 'vorticity'))[:, 2]
     p = foam_internal(os.path.join(d, 'p'))
-    bnd = open(os.path.join(case, 'constant', 'polyMesh', 'boundary')).read()
-    k = bnd.index('foil')
-    nf = int(re.search(r'nFaces\s+(\d+)', bnd[k:]).group(1))
-    sf = int(re.search(r'startFace\s+(\d+)', bnd[k:]).group(1))
-    own = open(os.path.join(case, 'constant', 'polyMesh', 'owner')).read()
-    m = re.search(r'\n(\d+)\s*\n\(\n', own)
-    cells = np.array(own[m.end():].split()[sf:sf + nf], dtype=int)
+    mesh = os.path.join(case, 'constant', 'polyMesh')
+    sf, nf = foam_ascii.patch_faces(os.path.join(mesh, 'boundary'), 'foil')
+    cells = np.array(foam_ascii.label_list(os.path.join(mesh, 'owner'))[sf:sf + nf], dtype=int)
     bx, by = motion.to_body(Cf[:, 0], Cf[:, 1], t, PIVOT)
     order = np.argsort(np.arctan2(by, bx - (A - PIVOT)))
     bx, by, p, w = bx[order], by[order], p[cells][order], w[order]

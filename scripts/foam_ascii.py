@@ -5,6 +5,10 @@ A field file holds `internalField nonuniform List<T> N ( ... )`, then one entry 
 patch, each a `value nonuniform List<T> M ( ... )` or a uniform value. Scalars come back as a
 list of floats, vectors as a list of tuples of floats. Binary files and missing lists raise
 FoamFormatError, whose message names the file and what to do.
+
+The mesh's bare lists (`constant/polyMesh/owner`: `N ( ... )` after the header, no `List<T>`)
+and its patches' face ranges (`constant/polyMesh/boundary`) are read here too, so that no
+script parses OpenFOAM's formats on its own.
 """
 import itertools
 import re
@@ -12,6 +16,7 @@ import re
 LIST = re.compile(r'List<\w+>\s*(\d+)\s*\(')
 VECTOR = re.compile(r'\(([^()]*)\)')
 INTERNAL = re.compile(r'^(internalField|value)\s', re.M)
+BARE_LIST = re.compile(r'^(\d+)\s*\(', re.M)  # a labelList's size, then its opening bracket
 
 
 class FoamFormatError(ValueError):
@@ -63,3 +68,37 @@ def patch_field(path, patch):
     if k < 0:
         raise FoamFormatError(f'{path}: no patch {patch}')
     return read_list(text, k, f'{path}, patch {patch}')
+
+
+def label_list(path):
+    """The labels of a bare labelList file, such as constant/polyMesh/owner."""
+    text = read_text(path)
+    header = text.find('FoamFile')
+    start = text.find('}', header) + 1 if header >= 0 else 0
+    m = BARE_LIST.search(text, start)
+    if not m:
+        raise FoamFormatError(f'{path}: no list (expected a size, then "(")')
+    n = int(m.group(1))
+    items = text[m.end():].split(None, n)[:n]
+    try:
+        labels = [int(v) for v in items]
+    except ValueError:
+        raise FoamFormatError(f'{path}: a label is not an integer') from None
+    if len(labels) != n:
+        raise FoamFormatError(f'{path}: {len(labels)} labels where the header says {n}')
+    return labels
+
+
+def patch_faces(path, patch):
+    """(startFace, nFaces) of boundary patch `patch` in constant/polyMesh/boundary."""
+    text = read_text(path)
+    m = re.search(r'^\s*' + re.escape(patch) + r'\s*\{([^}]*)\}', text, re.M)
+    if not m:
+        raise FoamFormatError(f'{path}: no patch {patch}')
+    entry = {}
+    for key in ('startFace', 'nFaces'):
+        k = re.search(key + r'\s+(\d+)\s*;', m.group(1))
+        if not k:
+            raise FoamFormatError(f'{path}, patch {patch}: no {key}')
+        entry[key] = int(k.group(1))
+    return entry['startFace'], entry['nFaces']

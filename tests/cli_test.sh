@@ -110,8 +110,8 @@ head -c 300 /dev/urandom > "$tmp/binary.toml"
 # wap compare: a history against itself is exact; a malformed history is an input error.
 ref="$src/cases/validation/reference/heave_pitch_foil_openfoam_g2.csv"
 "$WAP" compare "$ref" "$ref" --from 5 --to 15 --json > "$tmp/c.json"; check "compare exit 0" $?
-python3 -c "import json,sys; j=json.load(open('$tmp/c.json')); sys.exit(0 if j['CT']['rel_rms_diff']==0 and abs(j['CT']['mean']-0.1650)<5e-4 and j['CM']['correlation']>0.999999 else 1)"
-check "compare: the reference against itself (mean C_T 0.1650, no difference)" $?
+python3 -c "import json,sys; j=json.load(open('$tmp/c.json')); sys.exit(0 if j['CT']['rel_rms_diff']==0 and abs(j['CT']['mean']-0.1650)<5e-4 and j['CM']['correlation']>0.999999 and j['CM']['extremes']==j['CM']['extremes_ref'] and 5<=j['CM']['extremes']['t_max']<=15 else 1)"
+check "compare: the reference against itself (mean C_T 0.1650, no difference, the same peaks)" $?
 printf 't,CT\n1,0.5\n2,oops\n' > "$tmp/h.csv"
 bad "h.csv:3: column 'CT' is not a finite number" compare "$tmp/h.csv" "$ref"
 # wap compare --pitch: theta = 0.2 sin(w t) driven by exactly its moment satisfies the pitch

@@ -389,4 +389,29 @@ python3 "$src/scripts/openfoam_vortex_start.py" "$tmp/ofb" --x 0 --y 0 --circula
 [ $? -ne 0 ] && grep -q "0/C: not ascii" "$tmp/ofb.err" && ! grep -q Traceback "$tmp/ofb.err"
 check "openfoam_vortex_start refuses a binary C, naming it" $?
 
+# foam_ascii's mesh lists: a bare labelList (owner) and a patch's face range (boundary), as
+# blockMesh writes them; a list shorter than its size and a missing patch are errors naming the file.
+mkdir -p "$tmp/ofm"
+printf 'FoamFile\n{\n    class       labelList;\n    note        "nCells:3";\n}\n\n6\n(\n0\n0\n1\n2\n2\n1\n)\n' > "$tmp/ofm/owner"
+printf 'FoamFile\n{\n    class       polyBoundaryMesh;\n}\n2\n(\n    farfield\n    {\n        type            patch;\n        nFaces          2;\n        startFace       2;\n    }\n    foil\n    {\n        type            wall;\n        inGroups        List<word> 1(wall);\n        nFaces          2;\n        startFace       4;\n    }\n)\n' > "$tmp/ofm/boundary"
+printf 'FoamFile\n{\n}\n4\n(\n0\n1\n)\n' > "$tmp/ofm/short"
+PYTHONPATH="$src/scripts" python3 - "$tmp/ofm" <<'PY'
+import sys
+import foam_ascii
+d = sys.argv[1]
+own = foam_ascii.label_list(d + '/owner')
+sf, nf = foam_ascii.patch_faces(d + '/boundary', 'foil')
+ok = own == [0, 0, 1, 2, 2, 1] and (sf, nf) == (4, 2) and own[sf:sf + nf] == [2, 1]
+ok = ok and foam_ascii.patch_faces(d + '/boundary', 'farfield') == (2, 2)
+for call in (lambda: foam_ascii.label_list(d + '/short'),
+             lambda: foam_ascii.patch_faces(d + '/boundary', 'inlet')):
+    try:
+        call()
+        ok = False
+    except foam_ascii.FoamFormatError as e:
+        ok = ok and d in str(e)
+sys.exit(0 if ok else 1)
+PY
+check "foam_ascii reads an owner list and a patch's faces, and names the file of a bad one" $?
+
 exit $fail

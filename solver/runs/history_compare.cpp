@@ -30,6 +30,22 @@ double interp(const std::vector<double>& x, const std::vector<double>& y, double
   const double f = (q - x[k - 1]) / (x[k] - x[k - 1]);
   return y[k - 1] + f * (y[k] - y[k - 1]);
 }
+
+// The extremes of y over t in [t0, t1], on the history's own samples; the first of equal ones.
+Extremes extremes_in(const std::vector<double>& t, const std::vector<double>& y, double t0,
+                     double t1) {
+  Extremes e;
+  for (std::size_t k = 0; k < t.size(); ++k) {
+    if (t[k] < t0 || t[k] > t1)
+      continue;
+    if (!e.found || y[k] > e.max)
+      e.max = y[k], e.t_max = t[k];
+    if (!e.found || y[k] < e.min)
+      e.min = y[k], e.t_min = t[k];
+    e.found = true;
+  }
+  return e;
+}
 } // namespace
 
 History read_history(const std::string& path) {
@@ -147,6 +163,8 @@ HistoryComparison compare_histories(const History& run, const History& ref, doub
     const auto [ylo, yhi] = std::minmax_element(y.begin(), y.end());
     q.amplitude = 0.5 * (*xhi - *xlo);
     q.amplitude_ref = 0.5 * (*yhi - *ylo);
+    q.extremes = extremes_in(run.t, a->second, out.t0, out.t1);
+    q.extremes_ref = extremes_in(ref.t, b->second, out.t0, out.t1);
     out.quantities.push_back(q);
   }
   return out;

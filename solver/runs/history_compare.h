@@ -20,8 +20,17 @@ struct History {
 };
 History read_history(const std::string& path);
 
+// The largest and smallest value in the window and when they come, from a history's own
+// samples (not interpolated): the timing of a peak is what a mean or an rms hides.
+struct Extremes {
+  double max = 0, t_max = 0;
+  double min = 0, t_min = 0;
+  bool found = false; // false when the history has no sample in the window
+};
+
 struct QuantityComparison {
   std::string name;
+  Extremes extremes, extremes_ref;
   double mean = 0, mean_ref = 0;           // time averages (trapezoid)
   double rms = 0, rms_ref = 0;             // about zero
   double amplitude = 0, amplitude_ref = 0; // (max - min) / 2
@@ -40,6 +49,7 @@ struct HistoryComparison {
 };
 
 // Over [t0, t1] (clipped to what both cover); throws InputError when fewer than 3 samples.
+// The reference's extremes are read on its own samples in the window.
 HistoryComparison compare_histories(const History& run, const History& ref, double t0, double t1);
 
 // The pitch equation I theta'' + c theta' + K theta = C_M checked on a run's own theta(t)

@@ -104,3 +104,36 @@ TEST(PitchResidual, ReadingsOfTheModelAreUndone) {
   no_hddot.columns.erase("hddot");
   EXPECT_THROW(pitch_moment_needed(no_hddot, p), InputError);
 }
+
+TEST(CompareHistories, ExtremesGiveTheTimingOfEachHistorysPeaks) {
+  // the run lags the reference by 0.1 and is 10 % stronger; the reference is sampled coarser
+  const double w = 2 * std::numbers::pi * 0.4, lag = 0.1;
+  History run, ref;
+  for (int k = 0; k <= 5000; ++k) {
+    const double t = 1e-3 * k;
+    run.t.push_back(t);
+    run.columns["CM"].push_back(1.1 * std::sin(w * (t - lag)));
+  }
+  for (int k = 0; k <= 500; ++k) {
+    const double t = 1e-2 * k;
+    ref.t.push_back(t);
+    ref.columns["CM"].push_back(std::sin(w * t));
+  }
+  const HistoryComparison c = compare_histories(run, ref, 0.5, 3.0);
+  ASSERT_EQ(c.quantities.size(), 1u);
+  const QuantityComparison& q = c.quantities[0];
+  ASSERT_TRUE(q.extremes.found && q.extremes_ref.found);
+  // sin peaks at t = 0.625 (+ lag) and has its trough at 1.875 (+ lag), both inside the window
+  EXPECT_NEAR(q.extremes.t_max, 0.625 + lag, 1e-3);
+  EXPECT_NEAR(q.extremes_ref.t_max, 0.625, 1e-2);
+  EXPECT_NEAR(q.extremes.t_min - q.extremes_ref.t_min, lag, 1e-2);
+  EXPECT_NEAR(q.extremes.max, 1.1, 1e-5);
+  EXPECT_NEAR(q.extremes_ref.min, -1.0, 1e-3);
+  // a reference with no sample in a short window has no extremes there
+  History sparse;
+  sparse.t = {0.0, 1.0};
+  sparse.columns["CM"] = {0.0, 1.0};
+  const HistoryComparison s = compare_histories(run, sparse, 0.2, 0.8);
+  EXPECT_TRUE(s.quantities[0].extremes.found);
+  EXPECT_FALSE(s.quantities[0].extremes_ref.found);
+}
