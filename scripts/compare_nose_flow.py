@@ -21,6 +21,7 @@ OpenFOAM cases need ascii fields with the cell centres and the vorticity at each
 (in the case, with system/controlDict's writeFormat set to ascii):
   foamFormatConvert -time T1,T2; postProcess -func vorticity -time T1,T2;
   postProcess -func writeCellCentres -time T1,T2
+(the cell volumes, V0, are the moving mesh's own: pimpleFoam writes them at each time)
 
 Usage:
   compare_nose_flow.py fields OUT.png T1,T2 --of LABEL=CASE ... --wap LABEL=RUN ... [--motion M]
@@ -261,8 +262,14 @@ def main():
         args.out, times_text = args.rest
     times = [float(v) for v in times_text.split(',')]
     motion = Motion(args.motion)
-    {'fields': plot_fields, 'wall': plot_wall, 'circulation': circulation}[args.what](
-        args, motion, times)
+    try:
+        {'fields': plot_fields, 'wall': plot_wall, 'circulation': circulation}[args.what](
+            args, motion, times)
+    except (foam_ascii.FoamFormatError, FileNotFoundError) as e:
+        # an OpenFOAM time folder without the post-processed fields is the usual cause
+        sys.exit(f'compare_nose_flow.py: {e}\n  (an OpenFOAM case needs, at each time: '
+                 'postProcess -func writeCellCentres -time T and postProcess -func vorticity '
+                 '-time T, with ascii fields, as the script\'s opening comment says)')
 
 
 if __name__ == '__main__':
