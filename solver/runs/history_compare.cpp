@@ -38,10 +38,14 @@ Extremes extremes_in(const std::vector<double>& t, const std::vector<double>& y,
   for (std::size_t k = 0; k < t.size(); ++k) {
     if (t[k] < t0 || t[k] > t1)
       continue;
-    if (!e.found || y[k] > e.max)
-      e.max = y[k], e.t_max = t[k];
-    if (!e.found || y[k] < e.min)
-      e.min = y[k], e.t_min = t[k];
+    if (!e.found || y[k] > e.max) {
+      e.max = y[k];
+      e.t_max = t[k];
+    }
+    if (!e.found || y[k] < e.min) {
+      e.min = y[k];
+      e.t_min = t[k];
+    }
     e.found = true;
   }
   return e;
