@@ -163,12 +163,13 @@ HistoryComparison compare_histories(const History& run, const History& ref, doub
     q.rms_ref = std::sqrt(yy / n);
     q.rel_rms_diff = yy > 0 ? std::sqrt(dd / yy) : 0.0;
     q.correlation = cx > 0 && cy > 0 ? cxy / std::sqrt(cx * cy) : 0.0;
-    const auto [xlo, xhi] = std::minmax_element(x.begin(), x.end());
-    const auto [ylo, yhi] = std::minmax_element(y.begin(), y.end());
-    q.amplitude = 0.5 * (*xhi - *xlo);
-    q.amplitude_ref = 0.5 * (*yhi - *ylo);
+    // the run's extremes are over the same samples as x; the reference's amplitude stays on
+    // its values interpolated at the run's times, its extremes on its own samples
     q.extremes = extremes_in(run.t, a->second, out.t0, out.t1);
     q.extremes_ref = extremes_in(ref.t, b->second, out.t0, out.t1);
+    const auto [ylo, yhi] = std::minmax_element(y.begin(), y.end());
+    q.amplitude = 0.5 * (q.extremes.max - q.extremes.min);
+    q.amplitude_ref = 0.5 * (*yhi - *ylo);
     out.quantities.push_back(q);
   }
   return out;

@@ -32,7 +32,7 @@ TEST(RunFacts, AResumedRunsWallTimeIsMarkedWithWhereItsLastPartBegan) {
   // and a run with no performance block
   const auto bare = nlohmann::json::parse(R"({"steps": 10})");
   EXPECT_EQ(wall_time_cell(bare, resumed_at_step(bare)), "–");
-  EXPECT_EQ(resumed_at_step(nlohmann::json::parse(R"({"steps": 10})")), 0);
+  EXPECT_EQ(resumed_at_step(bare), 0);
 }
 
 TEST(RunFacts, TheOGridsSpacingIsMarkedAsItsWallSpacingInXi) {
