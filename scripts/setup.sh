@@ -17,6 +17,14 @@ if [ ${#missing[@]} -gt 0 ]; then
   [ "$(id -u)" -ne 0 ] && sudo="sudo"
   echo "installing: ${missing[*]}"
   $sudo apt-get update -qq
+  # Debian's python3-paraview conflicts with python3-vtk9, which libvtk9-dev pulls in, and apt
+  # will not swap them by itself. A machine left with ParaView installed (a CI run stopped in
+  # its ParaView stage, say) would otherwise fail here: remove ParaView first, and say so.
+  if [[ " ${missing[*]} " == *" libvtk9-dev "* ]] &&
+    dpkg-query -W -f='${Status}' python3-paraview 2>/dev/null | grep -q "install ok installed"; then
+    echo "removing python3-paraview: it conflicts with libvtk9-dev (reinstall it after building)"
+    DEBIAN_FRONTEND=noninteractive $sudo apt-get remove -y -qq python3-paraview paraview > /dev/null
+  fi
   DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"
 fi
 
