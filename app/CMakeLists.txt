@@ -18,6 +18,7 @@ add_executable(wap
   cmd_render.cpp
   cmd_report.cpp
   cmd_run.cpp
+  cmd_sample.cpp
   cmd_study.cpp
   cmd_tune.cpp
   cmd_sea_state.cpp

@@ -19,5 +19,6 @@ Action add_compare(CLI::App& app);
 Action add_paraview(CLI::App& app);
 Action add_tune(CLI::App& app);
 Action add_figure(CLI::App& app);
+Action add_sample(CLI::App& app);
 
 } // namespace wap::cli

@@ -33,6 +33,7 @@ int main(int argc, char** argv) {
   add(wap::cli::add_demo);
   add(wap::cli::add_bench);
   add(wap::cli::add_compare);
+  add(wap::cli::add_sample);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -2,7 +2,13 @@
 # Start an OpenFOAM replay case on a finer grid at time T from a coarser run's fields at T, so
 # that a finer reference of a late window (the replay's strong episodes) costs only that window.
 #
-# Usage: openfoam_map_restart.sh SOURCE_CASE TARGET_CASE T
+# Usage: openfoam_map_restart.sh SOURCE TARGET_CASE T
+#
+# SOURCE is an OpenFOAM case, or a wap O-grid run (a directory with case.toml and
+# checkpoint/state.bin, run to time.t_end = T on the same motion table): then TARGET starts
+# from wap's flow, so that both solvers go on from one common state (step 3 below becomes
+# scripts/openfoam_start_from_wap.py: `wap sample` at every cell centre; $WAP names the wap
+# binary, build/wap by default).
 #
 # Both cases come from the peers' make_replay_case.py with the same kinematics table; SOURCE
 # must have written its fields at T (--writeInterval). Both meshes move rigidly with the foil
@@ -25,13 +31,22 @@
 # ~2.5e-4; with three it is clean and three times cheaper (docs/validation.md, nineteenth session).
 set -euo pipefail
 if [ $# -ne 3 ]; then
-  sed -n '2,9p' "$0" >&2
+  sed -n '2,16p' "$0" >&2
   exit 2
 fi
 src=$(realpath "$1")
 tgt=$(realpath "$2")
 T=$3
-for d in "$src/$T" "$tgt/0" "$tgt/system/controlDict"; do
+from_wap=0
+if [ -f "$src/case.toml" ] && [ -f "$src/checkpoint/state.bin" ]; then
+  from_wap=1
+  wap=$(realpath "${WAP:-build/wap}")
+  here=$(cd "$(dirname "$0")" && pwd)
+  need=("$tgt/0" "$tgt/system/controlDict" "$wap")
+else
+  need=("$src/$T" "$tgt/0" "$tgt/system/controlDict")
+fi
+for d in "${need[@]}"; do
   if [ ! -e "$d" ]; then
     echo "openfoam_map_restart.sh: $d does not exist" >&2
     exit 1
@@ -52,7 +67,8 @@ cp system/controlDict system/controlDict.run
 trap 'cp system/controlDict.run system/controlDict' EXIT
 sed -e "s/^endTime .*/endTime         $T;/" -e "s/^deltaT .*/deltaT          $T;/" \
   -e "s/^adjustTimeStep .*/adjustTimeStep  no;/" -e "s/^writeControl .*/writeControl    timeStep;/" \
-  -e "s/^writeInterval .*/writeInterval   1;/" system/controlDict.run > system/controlDict
+  -e "s/^writeInterval .*/writeInterval   1;/" -e "s/^writeFormat .*/writeFormat     ascii;/" \
+  system/controlDict.run > system/controlDict
 moveDynamicMesh -noFunctionObjects > log.moveDynamicMesh 2>&1
 if [ ! -f "$T/polyMesh/points" ]; then
   echo "openfoam_map_restart.sh: moveDynamicMesh wrote no $T/polyMesh/points (log.moveDynamicMesh)" >&2
@@ -60,6 +76,13 @@ if [ ! -f "$T/polyMesh/points" ]; then
 fi
 rm -rf "$T/uniform" "$T"/meshPhi*
 cp 0/U 0/p "$T/"
-mapFields "$src" -sourceTime "$T" -consistent > log.mapFields 2>&1
-rm -f "$T"/*_0
-echo "mapped $src at t = $T onto $tgt (log.mapFields); now run pimpleFoam in $tgt"
+if [ "$from_wap" -eq 1 ]; then
+  postProcess -func writeCellCentres -time "$T" > log.writeCellCentres 2>&1
+  python3 "$here/openfoam_start_from_wap.py" . "$T" "$src" --wap "$wap"
+  rm -f "$T"/C "$T"/Cx "$T"/Cy "$T"/Cz "$T"/V
+  echo "started $tgt at t = $T from wap's flow in $src; now run pimpleFoam in $tgt"
+else
+  mapFields "$src" -sourceTime "$T" -consistent > log.mapFields 2>&1
+  rm -f "$T"/*_0
+  echo "mapped $src at t = $T onto $tgt (log.mapFields); now run pimpleFoam in $tgt"
+fi

@@ -24,6 +24,7 @@ set(WAP_TEST_SOURCES
   runs/test_run_frames.cpp
   runs/test_run_resume.cpp
   runs/test_run_start_from.cpp
+  runs/test_flow_samples.cpp
   runs/test_metrics.cpp
   runs/test_study_members.cpp
   runs/test_history_compare.cpp

@@ -414,4 +414,48 @@ sys.exit(0 if ok else 1)
 PY
 check "foam_ascii reads an owner list and a patch's faces, and names the file of a bad one" $?
 
+# openfoam_start_from_wap.py on a three-cell case, with a stand-in for `wap sample` that answers
+# u = x, v = y of the points it is given (wap's lab frame) and in_flow = 0 where y > 50: the
+# cells' U must be their centres moved by the run's pivot (x - 0.1), the boundary entries
+# untouched; a run at another time, and a centre outside wap's flow, are refused.
+mkdir -p "$tmp/ofw/13.9" "$tmp/wrun/checkpoint"
+printf 'name = "r"\n[body]\npivot = 0.1\n' > "$tmp/wrun/case.toml"
+printf 'internalField   nonuniform List<vector>\n3\n(\n(0.5 0.25 0.05)\n(1.5 -0.75 0.05)\n(-2 3 0.05)\n)\n;\n' > "$tmp/ofw/13.9/C"
+printf 'dimensions [0 1 -1 0 0 0 0];\ninternalField   uniform (1 0 0);\nboundaryField\n{\n    foil { type movingWallVelocity; value uniform (0 0 0); }\n}\n' > "$tmp/ofw/13.9/U"
+cat > "$tmp/fake_wap" << 'SH'
+#!/usr/bin/env bash
+# a stand-in for: wap sample RUN --points P --out S (the run's time from $FAKE_T)
+python3 - "$4" "$6" "${FAKE_T:-13.9000001}" << 'PY'
+import sys
+pts = [l.strip().split(',') for l in open(sys.argv[1]) if not l.startswith(('#', 'x'))]
+with open(sys.argv[2], 'w') as f:
+    f.write('# wap sample of r at t = %s; pivot at (0, 0), angle 0 rad\nx,y,u,v,omega,in_flow\n' % sys.argv[3])
+    for x, y in pts:
+        f.write('%s,%s,%s,%s,0,%d\n' % (x, y, x, y, 0 if float(y) > 50 else 1))
+PY
+SH
+chmod +x "$tmp/fake_wap"
+python3 "$src/scripts/openfoam_start_from_wap.py" "$tmp/ofw" 13.9 "$tmp/wrun" --wap "$tmp/fake_wap" > /dev/null
+check "openfoam_start_from_wap exit 0" $?
+python3 - "$tmp/ofw/13.9/U" << 'PY'
+import re, sys
+text = open(sys.argv[1]).read()
+inner = text.split('List<vector>')[1].split('boundaryField')[0]
+rows = [tuple(map(float, r.split())) for r in re.findall(r'\(([-0-9.e ]+)\)', inner)]
+want = [(0.4, 0.25), (1.4, -0.75), (-2.1, 3)]
+ok = len(rows) == 3 and all(abs(r[0] - w[0]) < 1e-12 and abs(r[1] - w[1]) < 1e-12 for r, w in zip(rows, want))
+ok = ok and 'movingWallVelocity' in text and text.count('internalField') == 1
+sys.exit(0 if ok else 1)
+PY
+check "openfoam_start_from_wap writes wap's velocity at each centre, moved by the pivot" $?
+python3 "$src/scripts/openfoam_start_from_wap.py" "$tmp/ofw" 13.9 "$tmp/wrun" --wap "$tmp/fake_wap" > /dev/null
+check "openfoam_start_from_wap replaces its own field when run again" $?
+FAKE_T=13.95 python3 "$src/scripts/openfoam_start_from_wap.py" "$tmp/ofw" 13.9 "$tmp/wrun" --wap "$tmp/fake_wap" > /dev/null 2> "$tmp/ofw.err"
+[ $? -ne 0 ] && grep -q "is at t = 13.95, not 13.9" "$tmp/ofw.err" && ! grep -q Traceback "$tmp/ofw.err"
+check "openfoam_start_from_wap refuses a run at another time" $?
+sed -i 's/(-2 3 0.05)/(-2 60 0.05)/' "$tmp/ofw/13.9/C"
+python3 "$src/scripts/openfoam_start_from_wap.py" "$tmp/ofw" 13.9 "$tmp/wrun" --wap "$tmp/fake_wap" > /dev/null 2> "$tmp/ofw.err"
+[ $? -ne 0 ] && grep -q "1 cell centres of .* fall outside" "$tmp/ofw.err" && ! grep -q Traceback "$tmp/ofw.err"
+check "openfoam_start_from_wap refuses a centre outside wap's flow" $?
+
 exit $fail

@@ -83,6 +83,18 @@ std::unique_ptr<FoilFlow> make_ogrid_flow(const OGridSpec& spec, OGridFlowParams
   return std::make_unique<BodyFittedFlow>(spec, std::move(params), initial, sample_dx);
 }
 
+bool ogrid_lab_sample(const OGridFlow& flow, const Placement& place, Vec2 lab, Vec2& u, double& w) {
+  const Vec2 X = place.to_body(lab);
+  Vec2 rel;
+  if (!flow.sample(X, rel, w))
+    return false;
+  // Relative velocity back to the lab: u = R (w + Omega z x X) + V_pivot.
+  const Pose& q = flow.pose();
+  const Vec2 body{rel.x - q.omega * X.y, rel.y + q.omega * X.x};
+  u = place.rotate(body) + q.velocity;
+  return true;
+}
+
 FieldSnapshot ogrid_snapshot(const OGridFlow& flow, const Pose& pose, const CropBox& crop,
                              double dx) {
   FieldSnapshot s;
@@ -100,19 +112,12 @@ FieldSnapshot ogrid_snapshot(const OGridFlow& flow, const Pose& pose, const Crop
   for (int j = 0; j <= ny; ++j)
     s.y.push_back(y0 + (y1 - y0) * j / ny);
   const Placement place(pose);
-  const Pose& q = flow.pose();
   auto lab_sample = [&](double x, double y, Vec2& u, double& w) {
-    const Vec2 X = place.to_body({x, y});
-    Vec2 rel;
-    if (!flow.sample(X, rel, w)) {
-      u = {0.0, 0.0};
-      w = 0.0;
-      return false;
-    }
-    // Relative velocity back to the lab: u = R (w + Omega z x X) + V_pivot.
-    const Vec2 body{rel.x - q.omega * X.y, rel.y + q.omega * X.x};
-    u = place.rotate(body) + q.velocity;
-    return true;
+    if (ogrid_lab_sample(flow, place, {x, y}, u, w))
+      return true;
+    u = {0.0, 0.0};
+    w = 0.0;
+    return false;
   };
   // No pressure field: the vorticity-streamfunction solver has the pressure on the wall only.
   const std::size_t points = s.x.size() * s.y.size();

@@ -52,6 +52,10 @@ std::unique_ptr<FoilFlow> make_cartesian_flow(Grid grid, FlowParams params, cons
 std::unique_ptr<FoilFlow> make_ogrid_flow(const OGridSpec& spec, OGridFlowParams params,
                                           const Pose& initial, double sample_dx);
 
+// The flow's lab velocity (absolute) and vorticity at lab point `lab`, `place` being the flow's
+// own pose; false (u and w untouched) inside the body or beyond the far field.
+bool ogrid_lab_sample(const OGridFlow& flow, const Placement& place, Vec2 lab, Vec2& u, double& w);
+
 // A snapshot of an O-grid flow on a uniform lab-frame grid over `crop` (lab velocity, the
 // vorticity, mask 1 inside the body, all at the points; no pressure field: p is empty), with the
 // wall's nodes as the outline and the wall's pressure and vorticity at them.

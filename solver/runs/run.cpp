@@ -101,6 +101,8 @@ std::unique_ptr<FoilFlow> source_flow(const std::string& where, const std::files
   OGridFlowParams p;
   p.nu = f.viscosity();
   p.dt = 1.0; // (the source is only sampled, never stepped)
+  const Vec2 U{f.u_inf, f.v_inf};
+  p.freestream = [U](double) { return U; };
   apply_ogrid_scheme(f, p);
   std::unique_ptr<FoilFlow> flow =
       make_ogrid_flow(make_ogrid_spec(f), p, prescribed_pose(f, 0.0), f.ogrid_sample_dx);
@@ -135,6 +137,11 @@ Averaged read_averaged(const std::filesystem::path& file, double from, bool cv) 
   return a;
 }
 } // namespace
+
+std::unique_ptr<FoilFlow> load_ogrid_run_flow(const std::string& where,
+                                              const std::filesystem::path& dir) {
+  return source_flow(where, dir);
+}
 
 int run_prescribed(const CaseConfig& c, const std::filesystem::path& out,
                    const PrescribedControl& control) {

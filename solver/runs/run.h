@@ -10,9 +10,12 @@
 // A resumed run continues from its checkpoint; its files are byte-identical to those of a run
 // that was never interrupted (the timings in metrics.json and log.txt aside).
 #include "case_config.h"
+#include "foil_flow.h"
 
 #include <filesystem>
 #include <functional>
+#include <memory>
+#include <string>
 
 namespace wap {
 
@@ -33,5 +36,11 @@ struct PrescribedControl {
 // this case, or that has no checkpoint, is an InputError.
 int run_prescribed(const CaseConfig& c, const std::filesystem::path& out,
                    const PrescribedControl& control = {});
+
+// The O-grid flow of the prescribed run in `dir` at its last checkpoint, built from its
+// case.toml (what time.start_from starts from; it is only sampled, never stepped). Throws
+// InputError, prefixed by `where`, when `dir` is not an O-grid run with a checkpoint.
+std::unique_ptr<FoilFlow> load_ogrid_run_flow(const std::string& where,
+                                              const std::filesystem::path& dir);
 
 } // namespace wap
