@@ -11,7 +11,7 @@ namespace wap::cli {
 
 namespace {
 struct SampleOptions {
-  std::string run, points, out;
+  std::string run, points, out, frame = "lab";
 };
 } // namespace
 
@@ -30,9 +30,15 @@ Action add_sample(CLI::App& app) {
       ->required()
       ->check(CLI::ExistingFile);
   cmd->add_option("--out", o->out, "CSV to write: x,y,u,v,omega,in_flow")->required();
+  cmd->add_option("--frame", o->frame,
+                  "Frame of the points: lab, or body (origin at the pivot, axes turning with the "
+                  "body); u, v are lab-frame either way")
+      ->check(CLI::IsMember({"lab", "body"}))
+      ->capture_default_str();
   return [o]() {
-    const RunSamples s = sample_run(o->run, read_points_csv(o->points));
-    write_samples_csv(o->out, o->run, s);
+    const PointFrame frame = o->frame == "body" ? PointFrame::body : PointFrame::lab;
+    const RunSamples s = sample_run(o->run, read_points_csv(o->points), frame);
+    write_samples_csv(o->out, o->run, s, frame);
     std::size_t outside = 0;
     for (const FlowSample& p : s.samples)
       outside += p.in_flow ? 0 : 1;

@@ -77,9 +77,9 @@ fi
 rm -rf "$T/uniform" "$T"/meshPhi*
 cp 0/U 0/p "$T/"
 if [ "$from_wap" -eq 1 ]; then
-  postProcess -func writeCellCentres -time "$T" > log.writeCellCentres 2>&1
+  postProcess -func writeCellCentres -time 0 > log.writeCellCentres 2>&1
   python3 "$here/openfoam_start_from_wap.py" . "$T" "$src" --wap "$wap"
-  rm -f "$T"/C "$T"/Cx "$T"/Cy "$T"/Cz "$T"/V
+  rm -f 0/C 0/Cx 0/Cy 0/Cz 0/V
   echo "started $tgt at t = $T from wap's flow in $src; now run pimpleFoam in $tgt"
 else
   mapFields "$src" -sourceTime "$T" -consistent > log.mapFields 2>&1

@@ -415,12 +415,13 @@ PY
 check "foam_ascii reads an owner list and a patch's faces, and names the file of a bad one" $?
 
 # openfoam_start_from_wap.py on a three-cell case, with a stand-in for `wap sample` that answers
-# u = x, v = y of the points it is given (wap's lab frame) and in_flow = 0 where y > 50: the
-# cells' U must be their centres moved by the run's pivot (x - 0.1), the boundary entries
-# untouched; a run at another time, and a centre outside wap's flow, are refused.
-mkdir -p "$tmp/ofw/13.9" "$tmp/wrun/checkpoint"
+# u = x, v = y of the points it is given (wap's body frame) and in_flow = 0 where y > 50: the
+# cells' U must be their rest-mesh centres moved by the run's pivot (x - 0.1), the boundary
+# entries untouched; a run at another time, a centre outside wap's flow and a motion table that
+# does not start at rest are refused.
+mkdir -p "$tmp/ofw/0" "$tmp/ofw/13.9" "$tmp/wrun/checkpoint"
 printf 'name = "r"\n[body]\npivot = 0.1\n' > "$tmp/wrun/case.toml"
-printf 'internalField   nonuniform List<vector>\n3\n(\n(0.5 0.25 0.05)\n(1.5 -0.75 0.05)\n(-2 3 0.05)\n)\n;\n' > "$tmp/ofw/13.9/C"
+printf 'internalField   nonuniform List<vector>\n3\n(\n(0.5 0.25 0.05)\n(1.5 -0.75 0.05)\n(-2 3 0.05)\n)\n;\n' > "$tmp/ofw/0/C"
 printf 'dimensions [0 1 -1 0 0 0 0];\ninternalField   uniform (1 0 0);\nboundaryField\n{\n    foil { type movingWallVelocity; value uniform (0 0 0); }\n}\n' > "$tmp/ofw/13.9/U"
 cat > "$tmp/fake_wap" << 'SH'
 #!/usr/bin/env bash
@@ -453,9 +454,15 @@ check "openfoam_start_from_wap replaces its own field when run again" $?
 FAKE_T=13.95 python3 "$src/scripts/openfoam_start_from_wap.py" "$tmp/ofw" 13.9 "$tmp/wrun" --wap "$tmp/fake_wap" > /dev/null 2> "$tmp/ofw.err"
 [ $? -ne 0 ] && grep -q "is at t = 13.95, not 13.9" "$tmp/ofw.err" && ! grep -q Traceback "$tmp/ofw.err"
 check "openfoam_start_from_wap refuses a run at another time" $?
-sed -i 's/(-2 3 0.05)/(-2 60 0.05)/' "$tmp/ofw/13.9/C"
+sed -i 's/(-2 3 0.05)/(-2 60 0.05)/' "$tmp/ofw/0/C"
 python3 "$src/scripts/openfoam_start_from_wap.py" "$tmp/ofw" 13.9 "$tmp/wrun" --wap "$tmp/fake_wap" > /dev/null 2> "$tmp/ofw.err"
 [ $? -ne 0 ] && grep -q "1 cell centres of .* fall outside" "$tmp/ofw.err" && ! grep -q Traceback "$tmp/ofw.err"
 check "openfoam_start_from_wap refuses a centre outside wap's flow" $?
+printf '# a table\nt x y angle\n0 0 0 0.35\n1 0 0.1 0.3\n' > "$tmp/wrun/motion.txt"
+printf 'name = "r"\n[body]\npivot = 0.1\n[motion]\nfile = "motion.txt"\n' > "$tmp/wrun/case.toml"
+sed -i 's/(-2 60 0.05)/(-2 3 0.05)/' "$tmp/ofw/0/C"
+python3 "$src/scripts/openfoam_start_from_wap.py" "$tmp/ofw" 13.9 "$tmp/wrun" --wap "$tmp/fake_wap" > /dev/null 2> "$tmp/ofw.err"
+[ $? -ne 0 ] && grep -q "motion.txt: the motion starts at y = 0.0, angle = 0.35, not at rest" "$tmp/ofw.err" && ! grep -q Traceback "$tmp/ofw.err"
+check "openfoam_start_from_wap refuses a motion that does not start at rest" $?
 
 exit $fail

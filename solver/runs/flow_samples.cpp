@@ -71,7 +71,8 @@ std::vector<Vec2> read_points_csv(const std::filesystem::path& file) {
   return points;
 }
 
-RunSamples sample_run(const std::filesystem::path& run_dir, const std::vector<Vec2>& points) {
+RunSamples sample_run(const std::filesystem::path& run_dir, const std::vector<Vec2>& points,
+                      PointFrame frame) {
   const std::unique_ptr<FoilFlow> flow = load_ogrid_run_flow("wap sample", run_dir);
   const OGridFlow& f = *flow->body_fitted();
   RunSamples r;
@@ -83,13 +84,14 @@ RunSamples sample_run(const std::filesystem::path& run_dir, const std::vector<Ve
   for (const Vec2& p : points) {
     FlowSample s;
     s.point = p;
-    if (!ogrid_lab_sample(f, place, p, s.velocity, s.vorticity)) {
-      const Vec2 X = place.to_body(p);
+    const Vec2 lab = frame == PointFrame::body ? place.to_lab(p) : p;
+    if (!ogrid_lab_sample(f, place, lab, s.velocity, s.vorticity)) {
+      const Vec2 X = place.to_body(lab);
       s.in_flow = false;
       s.vorticity = 0.0;
       const bool beyond =
           std::hypot(X.x - f.grid().spec().centre.x, X.y) > 0.5 * f.grid().spec().far_field;
-      s.velocity = beyond ? free_stream : r.pose.velocity_at(p);
+      s.velocity = beyond ? free_stream : r.pose.velocity_at(lab);
     }
     r.samples.push_back(s);
   }
@@ -97,12 +99,13 @@ RunSamples sample_run(const std::filesystem::path& run_dir, const std::vector<Ve
 }
 
 void write_samples_csv(const std::filesystem::path& file, const std::string& run_name,
-                       const RunSamples& s) {
+                       const RunSamples& s, PointFrame frame) {
   std::ostringstream out;
   out.precision(17);
   out << "# wap sample of " << run_name << " at t = " << s.time << "; pivot at ("
       << s.pose.position.x << ", " << s.pose.position.y << "), angle " << s.pose.angle
-      << " rad; lab frame, absolute velocity\n";
+      << " rad; points in the " << (frame == PointFrame::body ? "body" : "lab")
+      << " frame; velocity lab-frame, absolute\n";
   out << "x,y,u,v,omega,in_flow\n";
   for (const FlowSample& p : s.samples)
     out << p.point.x << ',' << p.point.y << ',' << p.velocity.x << ',' << p.velocity.y << ','

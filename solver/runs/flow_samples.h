@@ -12,8 +12,13 @@
 
 namespace wap {
 
+// How the points are given: in the lab frame, or in the body frame (origin at the pivot, axes
+// turning with the body: the same material place of the body whatever its pose, so that another
+// solver's grid at a slightly different time still lands outside the body).
+enum class PointFrame { lab, body };
+
 struct FlowSample {
-  Vec2 point;    // lab frame, as given
+  Vec2 point;    // as given
   Vec2 velocity; // lab frame, absolute
   double vorticity = 0.0;
   bool in_flow = true; // false inside the body (velocity: the body's own) or beyond the far
@@ -32,13 +37,14 @@ struct RunSamples {
 std::vector<Vec2> read_points_csv(const std::filesystem::path& file);
 
 // The flow of the O-grid run in `run_dir` (prescribed motion: case.toml and
-// checkpoint/state.bin, as `time.start_from` reads it) at `points`. Throws InputError when the
-// directory is not such a run.
-RunSamples sample_run(const std::filesystem::path& run_dir, const std::vector<Vec2>& points);
+// checkpoint/state.bin, as `time.start_from` reads it) at `points`, placed by the run's pose
+// when they are in the body frame. Throws InputError when the directory is not such a run.
+RunSamples sample_run(const std::filesystem::path& run_dir, const std::vector<Vec2>& points,
+                      PointFrame frame = PointFrame::lab);
 
-// x,y,u,v,omega,in_flow with a '#' line naming the run, its time and pose; full precision
-// (17 digits), written atomically.
+// x,y,u,v,omega,in_flow with a '#' line naming the run, its time, its pose and the points'
+// frame; x, y as given, u, v always lab-frame; full precision (17 digits), written atomically.
 void write_samples_csv(const std::filesystem::path& file, const std::string& run_name,
-                       const RunSamples& s);
+                       const RunSamples& s, PointFrame frame = PointFrame::lab);
 
 } // namespace wap

@@ -54,6 +54,16 @@ TEST(FlowSamples, WallFarFieldInsideAndBeyond) {
     EXPECT_NEAR(p.velocity.x, rigid.x, 2e-3) << p.point.x << ", " << p.point.y;
     EXPECT_NEAR(p.velocity.y, rigid.y, 2e-3) << p.point.x << ", " << p.point.y;
   }
+  // The same places given in the body frame: the same samples.
+  std::vector<Vec2> body_points;
+  for (const Vec2& p : wall)
+    body_points.push_back(q.to_body(p));
+  const RunSamples b = sample_run(d / "run", body_points, PointFrame::body);
+  for (std::size_t k = 0; k < wall.size(); ++k) {
+    EXPECT_NEAR(b.samples[k].velocity.x, s.samples[k].velocity.x, 1e-9);
+    EXPECT_NEAR(b.samples[k].velocity.y, s.samples[k].velocity.y, 1e-9);
+    EXPECT_NEAR(b.samples[k].vorticity, s.samples[k].vorticity, 1e-6);
+  }
   // Far upstream (the far field at 8 C): the free stream, (1, 0).
   const Vec2 centre = q.to_lab({0.25, 0.0});
   const RunSamples far = sample_run(d / "run", {{-6.0, 0.5}, centre, {40.0, 0.0}});
