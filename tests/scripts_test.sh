@@ -465,4 +465,39 @@ python3 "$src/scripts/openfoam_start_from_wap.py" "$tmp/ofw" 13.9 "$tmp/wrun" --
 [ $? -ne 0 ] && grep -q "motion.txt: the motion starts at y = 0.0, angle = 0.35, not at rest" "$tmp/ofw.err" && ! grep -q Traceback "$tmp/ofw.err"
 check "openfoam_start_from_wap refuses a motion that does not start at rest" $?
 
+# wap_history_csv.py on a run whose forces are linear in t at irregular steps (C_D = 2t,
+# C_L = 1 - t, C_M = t/2, first row just after t = 1, as a run started from another's flow):
+# on 0.01 from t = 1 the values are exact (C_T = -C_D), the first row's stands for t = 1, and the
+# grid stops at the last row; a run without C_M is refused, naming the file and the column.
+mkdir -p "$tmp/whc"
+python3 - "$tmp/whc" << 'PY'
+import math, sys
+with open(sys.argv[1] + '/timeseries.csv', 'w') as f:
+    f.write('t,x,y,angle,vx,vy,omega,CD,CL,CM,cfl\n')
+    t = 1.0
+    while t < 1.2:
+        t += 3e-3 * (1 + 0.5 * math.sin(50 * t))
+        f.write('%.12g,0,0,0,0,0,0,%.12g,%.12g,%.12g,0.3\n' % (t, 2 * t, 1 - t, t / 2))
+PY
+python3 "$src/scripts/wap_history_csv.py" "$tmp/whc" "$tmp/whc.csv" --from 1 --dt 0.01 --comment "a test" > /dev/null
+check "wap_history_csv exit 0" $?
+python3 - "$tmp/whc.csv" "$tmp/whc/timeseries.csv" << 'PY'
+import sys
+lines = open(sys.argv[1]).read().splitlines()
+first = [float(x) for x in open(sys.argv[2]).read().splitlines()[1].split(',')]
+last_t = float(open(sys.argv[2]).read().splitlines()[-1].split(',')[0])
+ok = lines[0] == '# a test' and lines[1] == 't,CT,CL,CM'
+rows = [[float(x) for x in l.split(',')] for l in lines[2:]]
+ok = ok and rows[0][0] == 1.0 and abs(rows[0][1] + first[7]) < 1e-5 and abs(rows[0][3] - first[9]) < 1e-5
+for t, ct, cl, cm in rows[1:]:
+    ok = ok and abs(ct + 2 * t) < 1e-5 and abs(cl - (1 - t)) < 1e-5 and abs(cm - t / 2) < 1e-5
+ok = ok and rows[-1][0] <= last_t < rows[-1][0] + 0.01 and len(rows) > 15
+sys.exit(0 if ok else 1)
+PY
+check "wap_history_csv resamples C_T = -C_D, C_L and C_M onto the grid, exact for linear forces" $?
+sed -i 's/,CM,cfl/,CX,cfl/' "$tmp/whc/timeseries.csv"
+python3 "$src/scripts/wap_history_csv.py" "$tmp/whc" "$tmp/whc2.csv" --comment x > /dev/null 2> "$tmp/whc.err"
+[ $? -ne 0 ] && grep -q 'timeseries.csv: no "CM" column' "$tmp/whc.err" && ! grep -q Traceback "$tmp/whc.err"
+check "wap_history_csv refuses a run without C_M, naming the file" $?
+
 exit $fail
