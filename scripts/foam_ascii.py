@@ -61,6 +61,23 @@ def internal_field(path, hint=''):
     return read_list(text, m.start(), path)
 
 
+def write_internal_vectors(path, pattern, vectors, refusal):
+    """Replace the internalField that PATTERN (a compiled regex) matches in the file at PATH by
+    `nonuniform List<vector>` of VECTORS ((x, y) pairs; z = 0), keeping the rest of the file.
+    FoamFormatError naming the file and REFUSAL when it cannot be read or PATTERN is not found."""
+    try:
+        with open(path) as f:
+            text = f.read()
+    except OSError as e:
+        raise FoamFormatError(f'{path}: {e.strerror}') from None
+    if not pattern.search(text):
+        raise FoamFormatError(f'{path}: {refusal}')
+    body = '\n'.join('(%.12g %.12g 0)' % (u, v) for u, v in vectors)
+    field = f'internalField   nonuniform List<vector>\n{len(vectors)}\n(\n{body}\n)\n;'
+    with open(path, 'w') as f:
+        f.write(pattern.sub(lambda _: field, text, count=1))
+
+
 def patch_field(path, patch):
     """The values of boundary patch `patch`."""
     text = read_text(path)

@@ -107,14 +107,10 @@ def main():
                  f'far field?)')
     u_path = os.path.join(tdir, 'U')
     try:
-        text = open(u_path).read()
-    except OSError as e:
-        sys.exit(f'{u_path}: {e.strerror}')
-    if not INTERNAL.search(text):
-        sys.exit(f'{u_path}: no internalField of vectors found')
-    body = '\n'.join('(%.12g %.12g 0)' % (u, v) for u, v, _ in rows)
-    field = f'internalField   nonuniform List<vector>\n{len(rows)}\n(\n{body}\n)\n;'
-    open(u_path, 'w').write(INTERNAL.sub(lambda _: field, text, count=1))
+        foam_ascii.write_internal_vectors(u_path, INTERNAL, [(u, v) for u, v, _ in rows],
+                                          'no internalField of vectors found')
+    except foam_ascii.FoamFormatError as e:
+        sys.exit(str(e))
     umax = max((u * u + v * v) ** 0.5 for u, v, _ in rows)
     print(f'{u_path}: {len(rows)} cells from {a.run} at t = {t_wap:.10g} (|U| up to {umax:.4g})')
 

@@ -62,14 +62,10 @@ def main():
     centres = cell_centres(f'{a.case}/0/C')
     u_path = f'{a.case}/0/U'
     try:
-        u_text = open(u_path).read()
-    except OSError as e:
-        sys.exit(f'{u_path}: {e.strerror}')
-    if not UNIFORM.search(u_text):
-        sys.exit(f'{u_path}: its internalField is not uniform (already written?)')
-    rows = '\n'.join('(%.12g %.12g 0)' % velocity(x, y, a) for x, y in centres)
-    field = f'internalField   nonuniform List<vector>\n{len(centres)}\n(\n{rows}\n)\n;'
-    open(u_path, 'w').write(UNIFORM.sub(lambda _: field, u_text, count=1))
+        foam_ascii.write_internal_vectors(u_path, UNIFORM, [velocity(x, y, a) for x, y in centres],
+                                          'its internalField is not uniform (already written?)')
+    except foam_ascii.FoamFormatError as e:
+        sys.exit(str(e))
     print(f'{u_path}: {len(centres)} cells, vortex {a.circulation:g} at ({a.x:g}, {a.y:g}), '
           f'r0 {a.radius:g}')
 

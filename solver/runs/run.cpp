@@ -84,9 +84,11 @@ PrescribedState read_state(const std::filesystem::path& file, FoilFlow& flow) {
       read_checkpoint_file(file, v1 ? kTagV1 : kTag, v1 ? kHeadSizeV1 : kHeadSize, flow));
 }
 
-// The O-grid flow of the run in `dir` at its last checkpoint, built from its case.toml: the
-// source of a run that starts from another's flow (time.start_from).
-std::unique_ptr<FoilFlow> source_flow(const std::string& where, const std::filesystem::path& dir) {
+} // namespace
+
+// (run.h; the source of a run that starts from another's flow, time.start_from)
+std::unique_ptr<FoilFlow> load_ogrid_run_flow(const std::string& where,
+                                              const std::filesystem::path& dir) {
   const std::filesystem::path case_file = dir / "case.toml", state = dir / "checkpoint/state.bin";
   if (!std::filesystem::exists(case_file) || !std::filesystem::exists(state))
     throw InputError(where + ": " + dir.string() +
@@ -109,6 +111,8 @@ std::unique_ptr<FoilFlow> source_flow(const std::string& where, const std::files
   read_state(state, *flow);
   return flow;
 }
+
+namespace {
 
 // The columns the metrics average, from the written timeseries.csv, so that a resumed run's
 // metrics are those of an uninterrupted one: t, CD, CL and, with a control volume, CD_cv, CL_cv.
@@ -137,11 +141,6 @@ Averaged read_averaged(const std::filesystem::path& file, double from, bool cv) 
   return a;
 }
 } // namespace
-
-std::unique_ptr<FoilFlow> load_ogrid_run_flow(const std::string& where,
-                                              const std::filesystem::path& dir) {
-  return source_flow(where, dir);
-}
 
 int run_prescribed(const CaseConfig& c, const std::filesystem::path& out,
                    const PrescribedControl& control) {
@@ -281,7 +280,7 @@ int run_prescribed(const CaseConfig& c, const std::filesystem::path& out,
       const std::string where = c.name + ": time.start_from";
       if (!solver.body_fitted())
         throw InputError(where + " needs flow.solver = 'ogrid'");
-      const std::unique_ptr<FoilFlow> src = source_flow(where, fc.start_from);
+      const std::unique_ptr<FoilFlow> src = load_ogrid_run_flow(where, fc.start_from);
       const OGridFlow& from = *src->body_fitted();
       r.t0 = from.time();
       if (!(r.t0 < fc.t_end - params.dt))
