@@ -52,6 +52,21 @@ for d in "${need[@]}"; do
     exit 1
   fi
 done
+# The mesh moves by the table constant/motion.dat, which make_replay_case.py ends 0.2 past the
+# endTime it was given. A run past the table's end stops there, and over its last interval the
+# motion is wrong: a G6n run whose endTime had been raised to the table's end (14.05) doubled its
+# F_y over the last 0.002 and carried that into its flow (docs/validation.md, thirty-fifth
+# session). So the target's endTime must stay 0.05 inside the table; remake the case (or its
+# motion.dat, with the generator's --endTime) for a longer run.
+table="$tgt/constant/motion.dat"
+if [ -f "$table" ]; then
+  last=$(awk '/^\([0-9]/ { t = substr($1, 2) } END { print t }' "$table")
+  end=$(awk '$1 == "endTime" { sub(/;/, "", $2); print $2 }' "$tgt/system/controlDict")
+  if [ -z "$last" ] || [ -z "$end" ] || awk -v l="$last" -v e="$end" 'BEGIN { exit !(l < e + 0.05) }'; then
+    echo "openfoam_map_restart.sh: $table ends at t = ${last:-?}, and system/controlDict's endTime is ${end:-?}; the table must run at least 0.05 past endTime (remake the case with a later --endTime)" >&2
+    exit 1
+  fi
+fi
 if [ -e "$tgt/$T" ]; then
   echo "openfoam_map_restart.sh: $tgt/$T exists already; remove it to map again" >&2
   exit 1

@@ -500,4 +500,22 @@ python3 "$src/scripts/wap_history_csv.py" "$tmp/whc" "$tmp/whc2.csv" --comment x
 [ $? -ne 0 ] && grep -q 'timeseries.csv: no "CM" column' "$tmp/whc.err" && ! grep -q Traceback "$tmp/whc.err"
 check "wap_history_csv refuses a run without C_M, naming the file" $?
 
+
+# openfoam_map_restart.sh refuses a target whose motion table ends less than 0.05 past its
+# endTime (past the table the mesh motion is wrong), before it runs anything of OpenFOAM; a
+# table that runs far enough passes that check (and then stops at the next: the target's time
+# folder exists already).
+mkdir -p "$tmp/mr/src/13.85" "$tmp/mr/tgt/0" "$tmp/mr/tgt/system" "$tmp/mr/tgt/constant"
+printf 'stopAt          endTime;\nendTime         14.5;\n' > "$tmp/mr/tgt/system/controlDict"
+printf '7\n(\n(0.000000 ((0 0 0) (0 0 0)))\n(14.500000 ((0 0.1 0) (0 0 1)))\n(14.530000 ((0 0.1 0) (0 0 1)))\n)\n' \
+  > "$tmp/mr/tgt/constant/motion.dat"
+bash "$src/scripts/openfoam_map_restart.sh" "$tmp/mr/src" "$tmp/mr/tgt" 13.85 > /dev/null 2> "$tmp/mr.err"
+[ $? -ne 0 ] && grep -q "motion.dat ends at t = 14.530000, and system/controlDict's endTime is 14.5" "$tmp/mr.err"
+check "openfoam_map_restart refuses a run that would pass its motion table's end" $?
+sed -i 's/^(14.530000/(14.600000/' "$tmp/mr/tgt/constant/motion.dat"
+mkdir -p "$tmp/mr/tgt/13.85"
+bash "$src/scripts/openfoam_map_restart.sh" "$tmp/mr/src" "$tmp/mr/tgt" 13.85 > /dev/null 2> "$tmp/mr.err"
+[ $? -ne 0 ] && grep -q "13.85 exists already" "$tmp/mr.err" && ! grep -q "motion.dat ends" "$tmp/mr.err"
+check "openfoam_map_restart accepts a motion table 0.1 past endTime" $?
+
 exit $fail
