@@ -500,7 +500,6 @@ python3 "$src/scripts/wap_history_csv.py" "$tmp/whc" "$tmp/whc2.csv" --comment x
 [ $? -ne 0 ] && grep -q 'timeseries.csv: no "CM" column' "$tmp/whc.err" && ! grep -q Traceback "$tmp/whc.err"
 check "wap_history_csv refuses a run without C_M, naming the file" $?
 
-
 # openfoam_map_restart.sh refuses a target whose motion table ends less than 0.05 past its
 # endTime (past the table the mesh motion is wrong), before it runs anything of OpenFOAM; a
 # table that runs far enough passes that check (and then stops at the next: the target's time
