@@ -24,6 +24,11 @@ The mode's cause, measured (docs/validation.md, nineteenth session): PISO with t
 correctors on G2; with `nCorrectors 3` in system/fvSolution it decays within ~50 steps and the
 Courant-limited step is three times longer, so a new G2 run should use three.
 
+The mesh of a replay moves by the table RUN_DIR/constant/motion.dat. Over the table's last
+interval OpenFOAM's mesh motion goes wrong (a G6n run whose endTime had been raised to the
+table's end doubled F_y over its last 0.002; docs/validation.md, thirty-fifth session), so force
+samples later than 0.05 before the table's end are left out, with a warning that names the table.
+
 Usage:
   openfoam_reference_csv.py RUN_DIR OUT.csv (--motion TABLE | --harmonic AMP FREQ)
                             [--pivot 0.1] [--span 0.1] [--dt 0.01] [--pair-average]
@@ -91,6 +96,25 @@ def read_motion(path):
     return ts, hs
 
 
+# force samples within this much of the mesh-motion table's end are left out
+TABLE_END_MARGIN = 0.05
+
+
+def motion_table_end(run):
+    """The last time of RUN/constant/motion.dat (rows '(t ((x y z) (rx ry rz)))'), or None
+    where the run has no such table (a harmonic case moves by a formula)."""
+    path = os.path.join(run, 'constant', 'motion.dat')
+    if not os.path.isfile(path):
+        return None, path
+    last = None
+    with open(path) as fh:
+        for line in fh:
+            m = re.match(r'\s*\(\s*([-+0-9.eE]+)\s*\(', line)
+            if m:
+                last = float(m.group(1))
+    return last, path
+
+
 def interp(x, xs, ys):
     """Linear interpolation on increasing xs (clamped at the ends)."""
     if x <= xs[0]:
@@ -156,6 +180,17 @@ def main():
     n = min(len(force), len(moment))
     if n < 2:
         sys.exit('%s/postProcessing/forces: fewer than two force samples' % a.run)
+    table_end, table = motion_table_end(a.run)
+    if table_end is not None and force[n - 1][0] > table_end - TABLE_END_MARGIN:
+        keep = sum(1 for r in force[:n] if r[0] <= table_end - TABLE_END_MARGIN)
+        print('openfoam_reference_csv.py: warning: %s ends at t = %g, and the forces run to t = %g; '
+              "the mesh motion is wrong over the table's last interval, so the %d samples after "
+              't = %g are left out' % (table, table_end, force[n - 1][0], n - keep,
+                                        table_end - TABLE_END_MARGIN), file=sys.stderr)
+        n = keep
+        if n < 2:
+            sys.exit('%s: fewer than two force samples before t = %g'
+                     % (a.run, table_end - TABLE_END_MARGIN))
     if a.motion:
         mt, mh = read_motion(a.motion)
         height = lambda t: interp(t, mt, mh)

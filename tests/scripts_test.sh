@@ -86,6 +86,17 @@ sys.exit(0 if ok else (print(at(0.5), at(1.1)) or 1))
 PY
 check "openfoam_reference_csv joins a restart's forces from its start time" $?
 
+# the same forces with a mesh-motion table (constant/motion.dat, OpenFOAM's tabulated rows) that
+# ends at t = 1.8: the samples after 1.75 are left out with a warning naming the table; without
+# a table (above) the history runs to 2.0
+cp -r "$tmp/of" "$tmp/oft" && mkdir -p "$tmp/oft/constant" &&
+  printf '2\n(\n(0.000000 ((0 0 0) (0 0 0)))\n(1.800000 ((0 0.5 0) (0 0 0)))\n)\n' > "$tmp/oft/constant/motion.dat"
+python3 "$src/scripts/openfoam_reference_csv.py" "$tmp/oft" "$tmp/oft.csv" --motion "$tmp/of/motion.txt" 2> "$tmp/oft.err" > /dev/null &&
+  grep -q "warning: .*constant/motion.dat ends at t = 1.8" "$tmp/oft.err" &&
+  [ "$(tail -1 "$tmp/oft.csv" | cut -d, -f1)" = "1.7500" ] &&
+  [ "$(tail -1 "$tmp/of.csv" | cut -d, -f1)" = "2.0000" ]
+check "openfoam_reference_csv leaves out the forces within 0.05 of the motion table's end" $?
+
 # --pair-average on forces that alternate from step to step about a linear trend (Fy = 0.03 +
 # 0.01 t +- 0.005, steps 0.004 apart: an odd-even mode): the pair means are the trend exactly,
 # so CL = Fy/q = 0.6 + 0.2 t at every output time; without it the resampled CL keeps the mode.
