@@ -21,6 +21,7 @@ namespace {
 struct CompareOptions {
   std::string run, reference, json_file, figure_prefix;
   double from = 0.0, to = 1e300;
+  std::vector<double> pieces; // edges cutting the window into pieces
   bool json = false, pitch = false;
 };
 
@@ -157,6 +158,11 @@ Action add_compare(CLI::App& app) {
       ->check(CLI::ExistingFile);
   cmd->add_option("--from", o->from, "Window start (time)")->check(in_range(-1e9, 1e9));
   cmd->add_option("--to", o->to, "Window end (time; default: the end of both)");
+  cmd->add_option("--pieces", o->pieces,
+                  "Cut the window at these times (comma-separated, increasing) and give each "
+                  "piece's relative rms difference and its share of the whole window's squared "
+                  "difference: where a long history's difference lies")
+      ->delimiter(',');
   cmd->add_flag("--json", o->json, "Print JSON instead of the table");
   cmd->add_option("--json-file", o->json_file, "Also write the JSON here");
   cmd->add_option("--figure", o->figure_prefix,
@@ -201,6 +207,20 @@ Action add_compare(CLI::App& app) {
                    {"rel_rms_diff", q.rel_rms_diff},
                    {"extremes", extremes_json(q.extremes)},
                    {"extremes_ref", extremes_json(q.extremes_ref)}};
+    std::vector<PieceShare> pieces;
+    if (!o->pieces.empty()) {
+      pieces = piece_shares(a, b, c, o->pieces);
+      nlohmann::json list = nlohmann::json::array();
+      for (const PieceShare& p : pieces) {
+        nlohmann::json e{{"window", {p.t0, p.t1}}, {"samples", p.samples}};
+        for (const QuantityComparison& q : c.quantities)
+          e[q.name] = {{"rel_rms_diff", p.rel_rms_diff.at(q.name)},
+                       {"share", p.share.at(q.name)},
+                       {"mean_error", p.mean_error.at(q.name)}};
+        list.push_back(e);
+      }
+      j["pieces"] = list;
+    }
     PitchCoefficients pc;
     PitchResidual self, with_ref;
     if (o->pitch) {
@@ -254,6 +274,24 @@ Action add_compare(CLI::App& app) {
                 << shift_text(q.extremes, q.extremes_ref, true) << "  "
                 << extreme_text(q.extremes, false) << "  " << extreme_text(q.extremes_ref, false)
                 << "  " << shift_text(q.extremes, q.extremes_ref, false) << "\n";
+    if (!pieces.empty()) {
+      std::cout << "  pieces: each one's relative rms difference / its share of the whole "
+                   "window's squared difference (mean error for CT)\n"
+                << "    from       to         samples";
+      for (const QuantityComparison& q : c.quantities)
+        std::cout << "   " << q.name
+                  << (q.name == "CT" ? "  mean err rel.rms share" : "  rel.rms share");
+      std::cout << "\n";
+      for (const PieceShare& p : pieces) {
+        std::printf("    %-9.4f  %-9.4f  %7zu", p.t0, p.t1, p.samples);
+        for (const QuantityComparison& q : c.quantities) {
+          if (q.name == "CT")
+            std::printf("   %+8.1f%%", 100 * p.mean_error.at(q.name));
+          std::printf("   %7.3f %5.1f%%", p.rel_rms_diff.at(q.name), 100 * p.share.at(q.name));
+        }
+        std::cout << "\n";
+      }
+    }
     if (o->pitch) {
       std::printf("  pitch equation I theta'' + c theta' + K theta = C_M on the run's theta(t) "
                   "(I %.4g, c %.4g, K %.4g):\n"

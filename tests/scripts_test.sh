@@ -132,6 +132,34 @@ sys.exit(0 if pair < 1e-6 and raw > 0.05 else (print(pair, raw) or 1))
 PY
 check "openfoam_reference_csv --pair-average removes an odd-even mode exactly" $?
 
+# stitch_reference.py: [0.2, 1) from A (CT 1, CL t, CM 2), [1, 2.5] from B (CT 5, CL -t, CM 3),
+# onto 0.1; a gap between pieces and a file that does not cover its piece are refused
+python3 - "$tmp" <<'PY'
+import sys
+d = sys.argv[1]
+with open(d + '/st_a.csv', 'w') as f:
+    f.write('# A\nt,CT,CL,CM\n' + ''.join('%g,1,%g,2\n' % (0.1 * k, 0.1 * k) for k in range(21)))
+with open(d + '/st_b.csv', 'w') as f:
+    f.write('t,CL,CT,CM,extra\n' + ''.join('%g,%g,5,3,0\n' % (0.5 + 0.25 * k, -(0.5 + 0.25 * k)) for k in range(11)))
+PY
+python3 "$src/scripts/stitch_reference.py" "$tmp/st.csv" --dt 0.1 --piece "0.2:1=$tmp/st_a.csv" --piece "1:2.5=$tmp/st_b.csv" &&
+  python3 - "$tmp/st.csv" <<'PY'
+import csv, sys
+rows = [r for r in csv.DictReader(l for l in open(sys.argv[1]) if not l.startswith('#'))]
+at = lambda t: next(r for r in rows if abs(float(r['t']) - t) < 1e-9)
+near = lambda a, b: abs(float(a) - b) < 1e-9
+ok = len(rows) == 24 and near(rows[0]['t'], 0.2) and near(rows[-1]['t'], 2.5)
+ok = ok and near(at(0.9)['CT'], 1) and near(at(0.9)['CL'], 0.9) and near(at(0.9)['CM'], 2)
+ok = ok and near(at(1.0)['CT'], 5) and near(at(1.0)['CL'], -1.0) and near(at(2.5)['CM'], 3)
+sys.exit(0 if ok else (print(len(rows), rows[0], rows[-1]) or 1))
+PY
+check "stitch_reference takes each piece from its own file, on one time grid" $?
+! python3 "$src/scripts/stitch_reference.py" "$tmp/st2.csv" --piece "0.2:1=$tmp/st_a.csv" --piece "1.1:2=$tmp/st_b.csv" 2> "$tmp/st2.err" &&
+  grep -q "without gaps" "$tmp/st2.err" &&
+  ! python3 "$src/scripts/stitch_reference.py" "$tmp/st3.csv" --piece "0:1=$tmp/st_b.csv" 2> "$tmp/st3.err" &&
+  grep -q "st_b.csv covers \[0.5, 3\], not its piece \[0, 1\]" "$tmp/st3.err"
+check "stitch_reference refuses a gap between pieces and a file short of its piece" $?
+
 python3 "$src/scripts/pitch_amplitude_readings.py" "$tmp/run" > "$tmp/r.csv"
 check "pitch_amplitude_readings exit 0" $?
 python3 - "$tmp/r.csv" <<'PY'

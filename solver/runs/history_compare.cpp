@@ -175,6 +175,55 @@ HistoryComparison compare_histories(const History& run, const History& ref, doub
   return out;
 }
 
+std::vector<PieceShare> piece_shares(const History& run, const History& ref,
+                                     const HistoryComparison& whole,
+                                     const std::vector<double>& edges) {
+  std::vector<double> cuts{whole.t0};
+  for (double e : edges) {
+    if (!(e > cuts.back() && e < whole.t1))
+      throw InputError("window edge " + std::to_string(e) +
+                       ": edges must increase and lie inside (" + std::to_string(whole.t0) + ", " +
+                       std::to_string(whole.t1) + ")");
+    cuts.push_back(e);
+  }
+  cuts.push_back(whole.t1);
+  std::vector<PieceShare> out(cuts.size() - 1);
+  for (std::size_t p = 0; p < out.size(); ++p) {
+    out[p].t0 = cuts[p];
+    out[p].t1 = cuts[p + 1];
+  }
+  for (const QuantityComparison& q : whole.quantities) {
+    const std::vector<double>& x = run.columns.at(q.name);
+    const std::vector<double>& y = ref.columns.at(q.name);
+    std::vector<double> dd(out.size(), 0.0), yy(out.size(), 0.0), sx(out.size(), 0.0),
+        sy(out.size(), 0.0);
+    std::vector<std::size_t> n(out.size(), 0);
+    double total = 0;
+    std::size_t p = 0;
+    for (std::size_t k = 0; k < run.t.size(); ++k) {
+      const double t = run.t[k];
+      if (t < whole.t0 || t > whole.t1)
+        continue;
+      while (p + 1 < out.size() && t >= out[p].t1)
+        ++p;
+      const double r = interp(ref.t, y, t), d = x[k] - r;
+      dd[p] += d * d;
+      yy[p] += r * r;
+      sx[p] += x[k];
+      sy[p] += r;
+      ++n[p];
+      total += d * d;
+    }
+    for (std::size_t i = 0; i < out.size(); ++i) {
+      out[i].samples = n[i];
+      out[i].rel_rms_diff[q.name] = yy[i] > 0 ? std::sqrt(dd[i] / yy[i]) : 0.0;
+      out[i].share[q.name] = total > 0 ? dd[i] / total : 0.0;
+      out[i].mean_error[q.name] = sy[i] != 0 ? sx[i] / sy[i] - 1.0 : 0.0;
+    }
+  }
+  return out;
+}
+
 std::vector<double> pitch_moment_needed(const History& run, const PitchCoefficients& p) {
   const auto th = run.columns.find("theta"), om = run.columns.find("thetadot");
   if (th == run.columns.end() || om == run.columns.end())

@@ -52,6 +52,25 @@ struct HistoryComparison {
 // The reference's extremes are read on its own samples in the window.
 HistoryComparison compare_histories(const History& run, const History& ref, double t0, double t1);
 
+// Where in a long window a run's difference from the reference lies: the window cut at
+// `edges` into consecutive pieces, each with its own relative rms difference and its share of
+// the whole window's squared difference (sum over the pieces: 1). Over a replay whose moment
+// is large in some events and small in others, a piece's relative rms alone misleads: a piece
+// where C_M crosses zero can be 60 % off and hold 1 % of the difference.
+struct PieceShare {
+  double t0 = 0, t1 = 0;
+  std::size_t samples = 0;
+  std::map<std::string, double> rel_rms_diff; // rms(run - ref) / rms(ref) over the piece
+  std::map<std::string, double> share;        // the piece's sum of (run - ref)^2 over the whole's
+  std::map<std::string, double> mean_error;   // mean(run) / mean(ref) - 1 over the piece
+};
+// Pieces [t0, e1), [e1, e2), ..., [ek, t1] of the window [t0, t1] that compare_histories used
+// (`whole`); `edges` must increase and lie strictly inside it (InputError otherwise). The
+// means are of the samples (the run's output times), the rms as in compare_histories.
+std::vector<PieceShare> piece_shares(const History& run, const History& ref,
+                                     const HistoryComparison& whole,
+                                     const std::vector<double>& edges);
+
 // The pitch equation I theta'' + c theta' + K theta = C_M checked on a run's own theta(t)
 // (its columns theta and thetadot; theta'' by central differences of thetadot) against the
 // moment of `moment`: the run itself (is it self-consistent?) or a reference on the same

@@ -137,3 +137,30 @@ TEST(CompareHistories, ExtremesGiveTheTimingOfEachHistorysPeaks) {
   EXPECT_TRUE(s.quantities[0].extremes.found);
   EXPECT_FALSE(s.quantities[0].extremes_ref.found);
 }
+
+TEST(PieceShares, TheDifferenceIsWhereTheRunDeparts) {
+  // reference CM = 1 on [0, 10]; the run matches it on [0, 4) and [6, 10] and is 1.5 on
+  // [4, 6): every squared difference lies in the middle piece, whose run is 50 % off
+  History run, ref;
+  for (int k = 0; k <= 1000; ++k) {
+    const double t = 0.01 * k;
+    run.t.push_back(t);
+    run.columns["CM"].push_back(t >= 4.0 - 1e-9 && t < 6.0 - 1e-9 ? 1.5 : 1.0);
+  }
+  ref.t = {0.0, 10.0};
+  ref.columns["CM"] = {1.0, 1.0};
+  const HistoryComparison whole = compare_histories(run, ref, 0.0, 10.0);
+  const std::vector<PieceShare> p = piece_shares(run, ref, whole, {4.0, 6.0});
+  ASSERT_EQ(p.size(), 3u);
+  EXPECT_EQ(p[0].samples + p[1].samples + p[2].samples, whole.samples); // no sample twice
+  EXPECT_EQ(p[1].samples, 200u);
+  EXPECT_NEAR(p[0].share.at("CM"), 0.0, 1e-12);
+  EXPECT_NEAR(p[1].share.at("CM"), 1.0, 1e-12);
+  EXPECT_NEAR(p[2].share.at("CM"), 0.0, 1e-12);
+  EXPECT_NEAR(p[1].rel_rms_diff.at("CM"), 0.5, 1e-12);
+  EXPECT_NEAR(p[1].mean_error.at("CM"), 0.5, 1e-12);
+  // the whole window's relative rms is the pieces' shares recombined: sqrt(200 * 0.25 / 1001)
+  EXPECT_NEAR(whole.quantities[0].rel_rms_diff, std::sqrt(200 * 0.25 / 1001.0), 1e-12);
+  EXPECT_THROW(piece_shares(run, ref, whole, {6.0, 4.0}), InputError);
+  EXPECT_THROW(piece_shares(run, ref, whole, {10.0}), InputError);
+}
