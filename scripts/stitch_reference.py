@@ -11,11 +11,15 @@ Pieces must follow each other without gaps (each T0 the previous T1), and each f
 its piece; the last piece is closed at its T1. A piece should start a few tenths after its
 file's own (mapped) start, so that the start's transient is left out.
 
+The pieces can also come from a file (--pieces-file): one `T0:T1=FILE` per line, FILE relative
+to that file's folder, '#' starting a comment (the reason for each choice belongs there).
+
 Usage:
-  stitch_reference.py OUT.csv --piece T0:T1=FILE [--piece T0:T1=FILE ...] [--dt 0.01]
+  stitch_reference.py OUT.csv (--piece T0:T1=FILE ... | --pieces-file LIST) [--dt 0.01]
                       [--comment TEXT]
 """
 import argparse
+import os
 import sys
 
 COLUMNS = ('CT', 'CL', 'CM')
@@ -77,16 +81,39 @@ def parse_piece(text):
     return t0, t1, path
 
 
+def read_pieces_file(path):
+    """The `T0:T1=FILE` lines of a pieces file, FILE made relative to the file's folder."""
+    try:
+        lines = open(path).read().splitlines()
+    except OSError as e:
+        sys.exit('stitch_reference.py: %s: %s' % (path, e.strerror))
+    folder = os.path.dirname(os.path.abspath(path))
+    pieces = []
+    for n, line in enumerate(lines, start=1):
+        line = line.split('#', 1)[0].strip()
+        if not line:
+            continue
+        if '=' not in line:
+            sys.exit('stitch_reference.py: %s:%d: expected T0:T1=FILE' % (path, n))
+        window, name = line.split('=', 1)
+        pieces.append(window.strip() + '=' + os.path.join(folder, name.strip()))
+    if not pieces:
+        sys.exit('stitch_reference.py: %s: no pieces' % path)
+    return pieces
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split('\n')[0])
     ap.add_argument('out')
-    ap.add_argument('--piece', action='append', required=True, metavar='T0:T1=FILE')
+    g = ap.add_mutually_exclusive_group(required=True)
+    g.add_argument('--piece', action='append', metavar='T0:T1=FILE')
+    g.add_argument('--pieces-file', metavar='LIST')
     ap.add_argument('--dt', type=float, default=0.01)
     ap.add_argument('--comment', default='')
     a = ap.parse_args()
     if not a.dt > 0:
         sys.exit('stitch_reference.py: --dt must be positive')
-    pieces = [parse_piece(p) for p in a.piece]
+    pieces = [parse_piece(p) for p in (a.piece or read_pieces_file(a.pieces_file))]
     for (_, prev_t1, _), (t0, _, path) in zip(pieces, pieces[1:]):
         if abs(t0 - prev_t1) > 1e-9:
             sys.exit('stitch_reference.py: the piece from %s starts at %g, the one before ends at '
@@ -113,7 +140,8 @@ def main():
         k += 1
     with open(a.out, 'w') as out:
         out.write('# stitched by scripts/stitch_reference.py onto %g: %s%s\n' % (
-            a.dt, '; '.join('[%g, %g%s from %s' % (t0, t1, ']' if i == len(data) - 1 else ')', p)
+            a.dt, '; '.join('[%g, %g%s from %s' % (t0, t1, ']' if i == len(data) - 1 else ')',
+                                                   os.path.basename(p) if a.pieces_file else p)
                             for i, (t0, t1, p, _, _) in enumerate(data)),
             '; ' + a.comment if a.comment else ''))
         out.write('t,' + ','.join(COLUMNS) + '\n')

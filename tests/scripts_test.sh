@@ -160,6 +160,14 @@ check "stitch_reference takes each piece from its own file, on one time grid" $?
   grep -q "st_b.csv covers \[0.5, 3\], not its piece \[0, 1\]" "$tmp/st3.err"
 check "stitch_reference refuses a gap between pieces and a file short of its piece" $?
 
+# the shipped finest-per-window reference of the replay is what stitch_reference makes of its
+# pieces file (the data rows, to every digit)
+ref="$src/cases/validation/reference"
+python3 "$src/scripts/stitch_reference.py" "$tmp/finest.csv" --dt 0.01 \
+  --pieces-file "$ref/replay_ss2_r1_f5_openfoam_finest.pieces" &&
+  cmp -s <(grep -v '^#' "$tmp/finest.csv") <(grep -v '^#' "$ref/replay_ss2_r1_f5_openfoam_finest.csv")
+check "the replay's finest reference is remade from its pieces file" $?
+
 python3 "$src/scripts/pitch_amplitude_readings.py" "$tmp/run" > "$tmp/r.csv"
 check "pitch_amplitude_readings exit 0" $?
 python3 - "$tmp/r.csv" <<'PY'
