@@ -114,6 +114,21 @@ python3 -c "import json,sys; j=json.load(open('$tmp/c.json')); sys.exit(0 if j['
 check "compare: the reference against itself (mean C_T 0.1650, no difference, the same peaks)" $?
 printf 't,CT\n1,0.5\n2,oops\n' > "$tmp/h.csv"
 bad "h.csv:3: column 'CT' is not a finite number" compare "$tmp/h.csv" "$ref"
+# wap compare --pieces: a run 50 % off only on [4, 6) puts all of its squared difference there;
+# edges out of order are an input error
+python3 - "$tmp" <<'PY'
+import sys
+d = sys.argv[1]
+with open(d + "/pc_run.csv", "w") as f, open(d + "/pc_ref.csv", "w") as g:
+    f.write("t,CM\n"); g.write("t,CM\n0,1\n10,1\n")
+    for k in range(1001):
+        t = 0.01 * k
+        f.write("%.2f,%g\n" % (t, 1.5 if 400 <= k < 600 else 1.0))
+PY
+"$WAP" compare "$tmp/pc_run.csv" "$tmp/pc_ref.csv" --pieces 4,6 --json > "$tmp/pc.json"; check "compare --pieces exit 0" $?
+python3 -c "import json,sys; p=json.load(open('$tmp/pc.json'))['pieces']; sys.exit(0 if len(p)==3 and abs(p[1]['CM']['share']-1)<1e-12 and abs(p[1]['CM']['rel_rms_diff']-0.5)<1e-12 and p[0]['CM']['share']==0 and p[1]['samples']==200 else 1)"
+check "compare --pieces: the difference's share lies in the piece where the run departs" $?
+bad "edges must increase" compare "$tmp/pc_run.csv" "$tmp/pc_ref.csv" --pieces 6,4
 # wap compare --pitch: theta = 0.2 sin(w t) driven by exactly its moment satisfies the pitch
 # equation; one 10 % stronger leaves a residual of 1/11 of its rms; a file is not a WAP run.
 mkdir -p "$tmp/pr"
