@@ -22,6 +22,8 @@ import argparse
 import os
 import sys
 
+from openfoam_reference_csv import interp  # linear, on increasing times
+
 COLUMNS = ('CT', 'CL', 'CM')
 
 
@@ -56,18 +58,6 @@ def read(path):
     if len(ts) < 2:
         sys.exit('stitch_reference.py: %s: fewer than two rows' % path)
     return ts, cols
-
-
-def interp(x, xs, ys):
-    lo, hi = 0, len(xs) - 1
-    while hi - lo > 1:
-        mid = (lo + hi) // 2
-        if xs[mid] <= x:
-            lo = mid
-        else:
-            hi = mid
-    f = (x - xs[lo]) / (xs[hi] - xs[lo])
-    return ys[lo] + f * (ys[hi] - ys[lo])
 
 
 def parse_piece(text):
