@@ -27,7 +27,13 @@ Usage:
   compare_nose_flow.py fields OUT.png T1,T2 --of LABEL=CASE ... --wap LABEL=RUN ... [--motion M]
   compare_nose_flow.py wall OUT.png T1,T2 --of LABEL=CASE ... --wap LABEL=RUN ...
   compare_nose_flow.py circulation T1,T2 --of LABEL=CASE ... --wap LABEL=RUN ... [--box x0,x1,y0,y1]
-The last prints the positive and negative circulation, the peak vorticity, the enstrophy and
+  compare_nose_flow.py wall-min T1,T2[:x0:x1] --of LABEL=CASE ... --wap LABEL=RUN ...
+                       [--side lower|upper] [--xrange x0,x1] [--markdown]
+wall-min prints the most negative wall vorticity on one side of the foil (lower by default: where
+a reversed-flow region behind the nose shows) between body-frame x0 and x1 (--xrange, or per time
+as T:x0:x1, since the region moves aft), and where it is; --markdown prints one table row per
+solution, one column per time, as docs/validation.md has them.
+circulation prints the positive and negative circulation, the peak vorticity, the enstrophy and
 the centre of the strongest counter-clockwise core (core+ x y) in a body-frame box outside the
 foil (for fields sampled finely enough to resolve the wall's layer).
 Needs numpy, matplotlib and VTK's Python module (Debian: python3-vtk9).
@@ -228,6 +234,40 @@ def circulation(args, motion, times):
                    np.max(np.abs(wk)), np.sum(wk * wk * ak), positive_core(xk, yk, wk, ak)))
 
 
+def wall_minima(args, motion, windows):
+    """Per solution, per (t, x0, x1): (shown t, min wall vorticity, its body-frame x) on the
+    chosen side between x0 and x1."""
+    rows = []
+    for label, path, kind in solutions(args):
+        cells = []
+        for t, x0, x1 in windows:
+            bx, by, _, w, shown = (foam_wall if kind == 'of' else wap_wall)(path, t, motion)
+            side = by < 0 if args.side == 'lower' else by >= 0
+            k = side & (bx > x0) & (bx < x1)
+            if not np.any(k):
+                raise SystemExit('compare_nose_flow.py: %s has no %s wall point between x = %g '
+                                 'and %g at t = %g' % (label, args.side, x0, x1, t))
+            i = np.flatnonzero(k)[np.argmin(w[k])]
+            cells.append((shown, w[i], bx[i]))
+        rows.append((label, cells))
+    return rows
+
+
+def wall_min(args, motion, windows):
+    rows = wall_minima(args, motion, windows)
+    if args.markdown:
+        print('| solution | ' + ' | '.join('t = %g (x %g..%g)' % w for w in windows) + ' |')
+        print('|---|' + '---|' * len(windows))
+        for label, cells in rows:
+            print('| %s | ' % label + ' | '.join('%.0f at %.3f' % (w, x) for _, w, x in cells) +
+                  ' |')
+        return
+    for label, cells in rows:
+        for (t, x0, x1), (shown, w, x) in zip(windows, cells):
+            print('t %.3f %-16s %s side, x %g..%g: min wall vorticity %8.1f at x %.4f' %
+                  (shown, label, args.side, x0, x1, w, x))
+
+
 def positive_core(x, y, w, area):
     """Where the box's strongest counter-clockwise vortex is: the centroid of the vorticity at
     or above half its positive peak (so a weaker blob or a wall layer beside it barely pulls it),
@@ -240,9 +280,27 @@ def positive_core(x, y, w, area):
                           np.sum(weight * y[core]) / np.sum(weight))
 
 
+def parse_windows(ap, text, default_range):
+    """'T1,T2:x0:x1,...' into (t, x0, x1) triples; a bare T takes the --xrange."""
+    try:
+        x0, x1 = (float(v) for v in default_range.split(','))
+        out = []
+        for item in text.split(','):
+            parts = [float(v) for v in item.split(':')]
+            if len(parts) == 1:
+                parts += [x0, x1]
+            if len(parts) != 3 or parts[1] >= parts[2]:
+                raise ValueError(item)
+            out.append(tuple(parts))
+        return out
+    except ValueError as e:
+        ap.error('wall-min: times are T or T:x0:x1 with x0 < x1, and --xrange is x0,x1 with '
+                 'x0 < x1 (got %s)' % e)
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split('\n')[0])
-    ap.add_argument('what', choices=['fields', 'wall', 'circulation'])
+    ap.add_argument('what', choices=['fields', 'wall', 'circulation', 'wall-min'])
     ap.add_argument('rest', nargs='+', help='[OUT.png] T1,T2,...')
     ap.add_argument('--of', action='append', default=[], metavar='LABEL=CASE')
     ap.add_argument('--wap', action='append', default=[], metavar='LABEL=RUN')
@@ -250,21 +308,27 @@ def main():
     ap.add_argument('--box', default='-0.15,0.35,-0.2,0.1', help='x0,x1,y0,y1 (body frame)')
     ap.add_argument('--vmax', type=float, default=80.0)
     ap.add_argument('--wall-vmax', type=float, default=400.0)
+    ap.add_argument('--side', choices=['lower', 'upper'], default='lower')
+    ap.add_argument('--xrange', default='-0.05,0.2', help='x0,x1 (body frame), wall-min')
+    ap.add_argument('--markdown', action='store_true', help='wall-min as table rows')
     args = ap.parse_args()
     args.box = [float(v) for v in args.box.split(',')]
-    if args.what == 'circulation':
+    if args.what in ('circulation', 'wall-min'):
         if len(args.rest) != 1:
-            ap.error('circulation takes the times only')
+            ap.error('%s takes the times only' % args.what)
         times_text = args.rest[0]
     else:
         if len(args.rest) != 2:
             ap.error('%s takes OUT.png and the times' % args.what)
         args.out, times_text = args.rest
-    times = [float(v) for v in times_text.split(',')]
     motion = Motion(args.motion)
+    if args.what == 'wall-min':
+        times = parse_windows(ap, times_text, args.xrange)
+    else:
+        times = [float(v) for v in times_text.split(',')]
     try:
-        {'fields': plot_fields, 'wall': plot_wall, 'circulation': circulation}[args.what](
-            args, motion, times)
+        {'fields': plot_fields, 'wall': plot_wall, 'circulation': circulation,
+         'wall-min': wall_min}[args.what](args, motion, times)
     except (foam_ascii.FoamFormatError, FileNotFoundError) as e:
         # an OpenFOAM time folder without the post-processed fields is the usual cause
         sys.exit(f'compare_nose_flow.py: {e}\n  (an OpenFOAM case needs, at each time: '

@@ -312,6 +312,69 @@ print(plus, minus, g1, g2, g3, k1, k2, k3)
 sys.exit(0 if ok else 1)
 PY
   check "compare_nose_flow: circulation and core centre of body-frame blobs through the pose and the pivot shift" $?
+  # wall-min on a synthetic foil patch: 400 wall faces on the 25:2 ellipse, posed as above;
+  # wall vorticity -100 - 200 exp(-((x - 0.05)/0.01)^2) on the lower side (its minimum, -300, at
+  # x = 0.05) and -20 - 30 exp(-((x - 0.3)/0.02)^2) on the upper (-50 at 0.3), body frame
+  python3 - "$tmp/wall" <<'PY'
+import math, os, sys
+d = sys.argv[1]
+os.makedirs(d + '/1')
+os.makedirs(d + '/constant/polyMesh')
+with open(d + '/motion.txt', 'w') as f:
+    f.write('# synthetic\nt x y angle\n0 0 0.3 0.2\n2 0 0.3 0.2\n')
+c, s = math.cos(0.2), math.sin(0.2)
+n = 400
+C, W = [], []
+for k in range(n):
+    phi = 2 * math.pi * (k + 0.5) / n
+    bx, by = 0.4 + 0.5 * math.cos(phi), 0.04 * math.sin(phi)
+    C.append((0.1 + c * bx - s * by, 0.3 + s * bx + c * by, 0.05))
+    W.append(-100 - 200 * math.exp(-((bx - 0.05) / 0.01) ** 2) if by < 0 else
+             -20 - 30 * math.exp(-((bx - 0.3) / 0.02) ** 2))
+def vec(v):
+    return '(%r %r %r)' % v
+def write(name, internal, patch):
+    with open('%s/1/%s' % (d, name), 'w') as f:
+        f.write('FoamFile\n{\n    format ascii;\n}\n')
+        f.write('internalField   nonuniform List<%s> \n%d\n(\n%s\n)\n;\n' % (
+            'vector' if isinstance(internal[0], tuple) else 'scalar', len(internal),
+            '\n'.join(vec(v) if isinstance(v, tuple) else repr(v) for v in internal)))
+        f.write('boundaryField\n{\n    foil\n    {\n        type calculated;\n')
+        if patch:
+            f.write('        value nonuniform List<vector> \n%d\n(\n%s\n)\n;\n' % (
+                len(patch), '\n'.join(vec(v) for v in patch)))
+        f.write('    }\n}\n')
+write('C', C, C)
+write('vorticity', [(0.0, 0.0, w) for w in W], [(0.0, 0.0, w) for w in W])
+write('p', [0.0] * n, None)
+open(d + '/constant/polyMesh/boundary', 'w').write(
+    'FoamFile\n{\n    format ascii;\n}\n1\n(\n    foil\n    {\n        type wall;\n'
+    '        nFaces %d;\n        startFace 0;\n    }\n)\n' % n)
+open(d + '/constant/polyMesh/owner', 'w').write(
+    'FoamFile\n{\n    format ascii;\n}\n%d\n(\n%s\n)\n' % (n, '\n'.join(map(str, range(n)))))
+PY
+  python3 "$n" wall-min 1,1:0.1:0.2 --of "syn=$tmp/wall" --motion "$tmp/wall/motion.txt" > "$tmp/w1.txt" &&
+    python3 "$n" wall-min 1 --side upper --xrange=0,0.5 --of "syn=$tmp/wall" --motion "$tmp/wall/motion.txt" --markdown > "$tmp/w2.txt"
+  check "compare_nose_flow wall-min exit 0" $?
+  python3 - "$tmp" <<'PY'
+import sys
+d = sys.argv[1]
+lines = [l.split() for l in open(d + '/w1.txt')]
+w = [float(l[l.index('vorticity') + 1]) for l in lines]
+x = [float(l[-1]) for l in lines]
+# the dip, to the 0.005 wall spacing; a window aft of it takes its nearest edge (-100 to print)
+ok = len(lines) == 2 and -300.5 < w[0] < -295 and abs(x[0] - 0.05) < 0.003
+ok = ok and abs(x[1] - 0.1) < 0.005 and -100.5 < w[1] <= -100
+row = [l for l in open(d + '/w2.txt') if l.startswith('| syn')][0]
+value, at = row.split('|')[2].split(' at ')
+ok = ok and -50.5 < float(value) < -49 and abs(float(at) - 0.3) < 0.005
+print(lines, row)
+sys.exit(0 if ok else 1)
+PY
+  check "compare_nose_flow wall-min: the lower and upper side's wall-vorticity minima, and where, through the pose" $?
+  python3 "$n" wall-min 1:0.95:0.99 --of "syn=$tmp/wall" --motion "$tmp/wall/motion.txt" > "$tmp/w3.txt" 2>&1
+  [ $? -ne 0 ] && grep -q "no lower wall point between x = 0.95 and 0.99" "$tmp/w3.txt"
+  check "compare_nose_flow wall-min: a window with no wall in it is an error that names it" $?
 else
   echo "skip compare_nose_flow (no numpy)"
 fi
