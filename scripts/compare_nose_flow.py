@@ -239,9 +239,11 @@ def wall_minima(args, motion, windows):
     chosen side between x0 and x1."""
     rows = []
     for label, path, kind in solutions(args):
-        cells = []
+        cells, walls = [], {}  # one read of each time's wall, however many windows use it
         for t, x0, x1 in windows:
-            bx, by, _, w, shown = (foam_wall if kind == 'of' else wap_wall)(path, t, motion)
+            if t not in walls:
+                walls[t] = (foam_wall if kind == 'of' else wap_wall)(path, t, motion)
+            bx, by, _, w, shown = walls[t]
             side = by < 0 if args.side == 'lower' else by >= 0
             k = side & (bx > x0) & (bx < x1)
             if not np.any(k):
