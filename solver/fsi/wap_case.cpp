@@ -39,6 +39,12 @@ WapConfig read_wap_config(TableReader& root) {
     if (c.around % 2 != 0)
       throw InputError(s.where("around") + " must be even (a real FFT round the foil)");
     c.wall_spacing = s.number("wall_spacing", c.wall_spacing, {0.0, 0.2});
+    c.growth = s.number("growth", c.growth, {0.0, 1.5});
+    if (c.growth > 0 && c.growth < 1)
+      throw InputError(s.where("growth") + " must be 0 (the preset's) or in [1, 1.5]");
+    c.outer_growth = s.number("outer_growth", c.outer_growth, {0.0, 1.5});
+    if (c.outer_growth > 0 && c.outer_growth < 1)
+      throw InputError(s.where("outer_growth") + " must be 0 (the preset's) or in [1, 1.5]");
     c.far_field = s.number("far_field", c.far_field, {2.0, 1000.0});
     c.advection_across = s.text("advection_across", c.advection_across, ogrid_upwind_names());
     c.advection_along = s.text("advection_along", c.advection_along, ogrid_upwind_names());
@@ -93,6 +99,8 @@ void write_wap_config(const WapConfig& c, toml::table& root) {
                                                   {"solver", c.solver},
                                                   {"around", c.around},
                                                   {"wall_spacing", c.wall_spacing},
+                                                  {"growth", c.growth},
+                                                  {"outer_growth", c.outer_growth},
                                                   {"far_field", c.far_field},
                                                   {"advection_across", c.advection_across},
                                                   {"advection_along", c.advection_along},
@@ -184,6 +192,8 @@ WapSetup make_wap_setup(const WaveConfig& waves, const WapConfig& w) {
     const PresetOGrid po = preset_ogrid(w.preset);
     f.ogrid.around = w.around > 0 ? w.around : po.around;
     f.ogrid.wall_spacing = w.wall_spacing > 0 ? w.wall_spacing : po.wall_spacing;
+    f.ogrid.growth = w.growth > 0 ? w.growth : po.growth;
+    f.ogrid.outer_growth = w.outer_growth > 0 ? w.outer_growth : po.outer_growth;
     f.ogrid.far_field = w.far_field;
     f.ogrid_advection_across = w.advection_across;
     f.ogrid_advection_along = w.advection_along;

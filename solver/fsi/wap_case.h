@@ -39,6 +39,8 @@ struct WapConfig {
   std::string solver = "cartesian";
   int around = 0;          // > 0 overrides the O-grid preset's cells round the foil
   double wall_spacing = 0; // > 0 overrides the O-grid preset's first spacing (in xi)
+  double growth = 0;       // > 0 overrides the O-grid preset's growth across (ogrid.growth)
+  double outer_growth = 0; // > 0 overrides the preset's growth beyond ogrid.outer_from
   // The O-grid's outer boundary, C from the ellipse's centre. 20 keeps the far field out of
   // the answer (docs/validation.md); smaller values read how much a tighter domain, like the
   // paper's 10 C x 13 C box, confines the flow.
@@ -84,6 +86,8 @@ PresetGrid preset_grid(const std::string& preset);
 struct PresetOGrid {
   int around;
   double wall_spacing;
+  double growth = 1.03;      // across the wall, per cell (ogrid.growth)
+  double outer_growth = 1.0; // beyond ogrid.outer_from (1: square cells to the far field)
 };
 PresetOGrid preset_ogrid(const std::string& preset);
 

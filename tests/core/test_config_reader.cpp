@@ -330,3 +330,30 @@ TEST(ConfigReader, OGridFarFieldReachesTheGrid) {
   EXPECT_NE(e.find("simulation.far_field"), std::string::npos) << e;
   EXPECT_NE(e.find("[2, 1000]"), std::string::npos) << e;
 }
+
+// The O-grid's spacing across (the thirty-ninth session's finding: the wall layer's growth sets
+// the leading-edge events) is a WAP key too: 0 keeps the preset's, a value reaches the grid and
+// survives the resolved case, and a growth below 1 is refused with the key named.
+TEST(ConfigReader, OGridGrowthAcrossReachesTheGrid) {
+  const CaseConfig d = parse_case("[simulation]\nsolver = 'ogrid'\npreset = 'medium'\n", "x.toml");
+  ASSERT_TRUE(d.wap.has_value());
+  const PresetOGrid po = preset_ogrid("medium");
+  const OGridSpec preset = make_wap_setup(d.waves, *d.wap).flow.ogrid;
+  EXPECT_EQ(preset.growth, po.growth);
+  EXPECT_EQ(preset.outer_growth, po.outer_growth);
+  const CaseConfig c = parse_case("[simulation]\nsolver = 'ogrid'\nwall_spacing = 2.5e-4\n"
+                                  "growth = 1.0075\nouter_growth = 1.04\n",
+                                  "x.toml");
+  std::ostringstream resolved;
+  resolved << to_toml(c);
+  const CaseConfig again = parse_case(resolved.str(), "resolved.toml");
+  const OGridSpec g = make_wap_setup(again.waves, *again.wap).flow.ogrid;
+  EXPECT_EQ(g.wall_spacing, 2.5e-4);
+  EXPECT_EQ(g.growth, 1.0075);
+  EXPECT_EQ(g.outer_growth, 1.04);
+  for (const char* key : {"growth", "outer_growth"}) {
+    const std::string e = error_of(std::string("[simulation]\n") + key + " = 0.9\n");
+    EXPECT_NE(e.find(std::string("simulation.") + key), std::string::npos) << e;
+    EXPECT_NE(e.find("[1, 1.5]"), std::string::npos) << e;
+  }
+}
