@@ -331,13 +331,15 @@ TEST(ConfigReader, OGridFarFieldReachesTheGrid) {
   EXPECT_NE(e.find("[2, 1000]"), std::string::npos) << e;
 }
 
-// The O-grid's spacing across (the thirty-ninth session's finding: the wall layer's growth sets
-// the leading-edge events) is a WAP key too: 0 keeps the preset's, a value reaches the grid and
-// survives the resolved case, and a growth below 1 is refused with the key named.
+// The O-grid's spacing across (in the thirty-ninth session the growth across set wap's error in
+// a leading-edge event) is a WAP and a study key too: 0 keeps the preset's, a value reaches the
+// grid and survives the resolved case, and a growth below 1 is refused with the key named.
 TEST(ConfigReader, OGridGrowthAcrossReachesTheGrid) {
   const CaseConfig d = parse_case("[simulation]\nsolver = 'ogrid'\npreset = 'medium'\n", "x.toml");
   ASSERT_TRUE(d.wap.has_value());
   const PresetOGrid po = preset_ogrid("medium");
+  EXPECT_EQ(po.growth, 1.03); // the presets' grids are those validated before the key existed
+  EXPECT_EQ(po.outer_growth, 1.0);
   const OGridSpec preset = make_wap_setup(d.waves, *d.wap).flow.ogrid;
   EXPECT_EQ(preset.growth, po.growth);
   EXPECT_EQ(preset.outer_growth, po.outer_growth);
@@ -356,4 +358,14 @@ TEST(ConfigReader, OGridGrowthAcrossReachesTheGrid) {
     EXPECT_NE(e.find(std::string("simulation.") + key), std::string::npos) << e;
     EXPECT_NE(e.find("[1, 1.5]"), std::string::npos) << e;
   }
+  const std::string seas = "[[sea_state]]\nname = 'SS2'\nhs_wind = 1.5\n";
+  const StudyConfig study = parse_study("[study]\nf_ratios = [5.0]\nsolver = 'ogrid'\n"
+                                        "wall_spacing = 5e-4\ngrowth = 1.015\n" +
+                                            seas,
+                                        "study.toml");
+  EXPECT_EQ(study.run.wall_spacing, 5e-4);
+  EXPECT_EQ(study.run.growth, 1.015);
+  EXPECT_EQ(study.run.outer_growth, 0.0);
+  EXPECT_THROW(parse_study("[study]\nf_ratios = [5.0]\ngrowth = 0.5\n" + seas, "study.toml"),
+               InputError);
 }
