@@ -233,11 +233,11 @@ OGridFlow::OGridFlow(const OGridSpec& spec, OGridFlowParams params, const Pose& 
   start_impulsively(initial);
 }
 
-const OGridFlow::Implicit& OGridFlow::implicit(int level) {
-  if (implicit_[level])
-    return *implicit_[level];
+const OGridFlow::Implicit& OGridFlow::implicit(int count) {
+  if (implicit_[count])
+    return *implicit_[count];
   const int nodes = grid_.nodes(), n = grid_.n(), m = grid_.m();
-  const double dt = params_.dt / (1 << level), nu = params_.nu;
+  const double dt = params_.dt / count, nu = params_.nu;
   auto made = std::make_unique<Implicit>();
   Implicit& op = *made;
   // Crank-Nicolson across: (1 - beta D) w = rhs per line i, beta = dt nu / (2 h^2); its
@@ -296,7 +296,7 @@ const OGridFlow::Implicit& OGridFlow::implicit(int level) {
     A(i, n) = phi_[i + n] - 1.0 - wall_c2_ * (phi_[i + 2 * n] - 1.0);
   }
   op.wall_lu = Eigen::PartialPivLU<Eigen::MatrixXd>(A);
-  implicit_[level] = std::move(made);
+  implicit_[count] = std::move(made);
   return op;
 }
 
@@ -558,14 +558,16 @@ Pose between(const Pose& a, const Pose& b, double f) {
 StepStats OGridFlow::advance(const Pose& target) {
   const double dt = params_.dt;
   double rate = rhs(r_);
-  // Substeps: the smallest power of two that keeps the advective CFL number at or below the
-  // target (the nose's suction peak can run at several times the free stream), which stays
-  // inside the scheme's stability limit: second-order upwinding at the default 0.4 grew a
-  // grid-scale mode wherever the flow was fast (sixth session's upwind2 runs).
-  int level = 0;
-  while (level < kLevels - 1 && rate * dt / (1 << level) > substep_cfl_)
-    ++level;
-  const int substeps = 1 << level;
+  // Substeps: the fewest that keep the advective CFL number at or below the target (the
+  // nose's suction peak can run at several times the free stream), which stays inside the
+  // scheme's stability limit: second-order upwinding at the default 0.4 grew a grid-scale
+  // mode wherever the flow was fast (sixth session's upwind2 runs). Until the fortieth
+  // session this was the next power of two, which spent up to twice the substeps needed.
+  const double needed = std::ceil(rate * dt / substep_cfl_);
+  // (a NaN rate takes one substep, whose CFL check below reports it)
+  const int substeps = !(needed > 1.0)          ? 1
+                       : needed >= kMaxSubsteps ? kMaxSubsteps
+                                                : static_cast<int>(needed);
   const double dt_in = dt / substeps;
   StepStats st;
   st.substeps = substeps;
@@ -577,11 +579,11 @@ StepStats OGridFlow::advance(const Pose& target) {
     if (!(rate * dt_in <= params_.max_cfl))
       throw DivergenceError("O-grid: CFL " + std::to_string(rate * dt_in) +
                             " at t = " + std::to_string(t_));
-    substep(implicit(level), dt_in);
+    substep(implicit(substeps), dt_in);
     if (k + 1 < substeps)
-      solve_wall(implicit(level), between(start, target, double(k + 1) / substeps));
+      solve_wall(implicit(substeps), between(start, target, double(k + 1) / substeps));
   }
-  level_ = level;
+  count_ = substeps;
   ++n_;
   return st;
 }
@@ -647,7 +649,7 @@ void OGridFlow::substep(const Implicit& op, double dt) {
 }
 
 void OGridFlow::set_pose(const Pose& pose) {
-  solve_wall(implicit(level_), pose);
+  solve_wall(implicit(count_), pose);
 }
 
 void OGridFlow::add_vorticity(const std::function<double(Vec2)>& w) {
@@ -658,7 +660,7 @@ void OGridFlow::add_vorticity(const std::function<double(Vec2)>& w) {
   for (int k = n; k < n * m; ++k)
     omega_p_[k] = omega_[k] + w(pose_.to_lab(grid_.position(k)));
   std::copy(omega_.begin() + n * m, omega_.end(), omega_p_.begin() + n * m);
-  solve_wall(implicit(level_), pose_);
+  solve_wall(implicit(count_), pose_);
 }
 
 void OGridFlow::start_from(const OGridFlow& src, const Pose& pose) {
@@ -687,7 +689,7 @@ void OGridFlow::start_from(const OGridFlow& src, const Pose& pose) {
   have_old_ = false;
   std::fill(r_old_.begin(), r_old_.end(), 0.0);
   dt_prev_ = params_.dt;
-  level_ = 0;
+  count_ = 1;
 }
 
 void OGridFlow::solve_wall(const Implicit& op, const Pose& pose) {
@@ -867,7 +869,7 @@ void OGridFlow::save(std::vector<double>& out) const {
                            pose_.alpha,
                            static_cast<double>(nodes),
                            dt_prev_,
-                           static_cast<double>(level_)};
+                           -static_cast<double>(count_)}; // negated: see load()
   std::copy(head, head + 16, h);
 }
 
@@ -890,9 +892,13 @@ void OGridFlow::load(const std::vector<double>& in) {
   pose_.acceleration = {h[10], h[11]};
   pose_.alpha = h[12];
   dt_prev_ = h[14];
-  level_ = static_cast<int>(h[15]);
-  if (level_ < 0 || level_ >= kLevels)
-    throw std::invalid_argument("O-grid state: substep level out of range");
+  // The last step's substep count, stored negated; a value >= 0 is a state written before the
+  // fortieth session, which held the power-of-two level (count 2^level), so old checkpoints
+  // resume on the wall operator they stopped with.
+  const double c = h[15];
+  if (c != std::floor(c) || c < -kMaxSubsteps || c > 5.0) // (a NaN fails the first test)
+    throw std::invalid_argument("O-grid state: substep count out of range");
+  count_ = c < 0.0 ? static_cast<int>(-c) : 1 << static_cast<int>(c);
 }
 
 } // namespace wap

@@ -171,7 +171,7 @@ public:
   void load(const std::vector<double>& in);
 
 private:
-  // The implicit part for substeps of dt / 2^level: Crank-Nicolson factors across, the
+  // The implicit part for `count` substeps of dt / count: Crank-Nicolson factors across, the
   // wall-vorticity influence functions G and the LU of the wall system. Built on first use.
   struct Implicit {
     std::vector<double> tri_c, tri_inv, green;
@@ -179,8 +179,10 @@ private:
     OGridPoisson::LocalTail tail; // the streamfunction of lines 0 .. support, beyond them
     Eigen::PartialPivLU<Eigen::MatrixXd> wall_lu;
   };
-  static constexpr int kLevels = 6;
-  const Implicit& implicit(int level);
+  // Any whole number of substeps up to this, not only powers of two: a power of two wastes up
+  // to half a step's substeps when the CFL rate sits just above one (fortieth session).
+  static constexpr int kMaxSubsteps = 32;
+  const Implicit& implicit(int count);
   void substep(const Implicit& op, double dt);
   void solve_wall(const Implicit& op, const Pose& pose);
   // The explicit terms into r; returns the advective CFL rate (CFL number per unit time).
@@ -209,7 +211,7 @@ private:
     double h;
   };
   std::vector<WallNode> wall_;
-  std::array<std::unique_ptr<Implicit>, kLevels> implicit_;
+  std::array<std::unique_ptr<Implicit>, kMaxSubsteps + 1> implicit_; // by count; [0] unused
   Eigen::VectorXd wall_rhs_, wall_z_;
   OGridPoisson::Spectrum spectrum_;
   std::vector<double> near_wall_; // lines 1 and 2 of the particular streamfunction
@@ -218,7 +220,7 @@ private:
   // nothing between calls).
   mutable std::vector<double> corner_, face_flux_, along_flux_;
   double substep_cfl_ = 0.4;  // target_cfl within 0.7 of the scheme's AB2 limit
-  int level_ = 0;             // substep level of the last step (set_pose solves its wall)
+  int count_ = 1;             // substeps of the last step (set_pose solves its wall)
   double dt_prev_ = 0.0;      // the last substep's length (variable-step AB2)
   std::vector<char> outflow_; // far-field nodes where the flow leaves
   double s1_ = 0, s2_ = 0, d0_ = 0, d1_ = 0, d2_ = 0; // wall stencils in xi

@@ -7,6 +7,13 @@
 
 namespace wap {
 
+double read_ogrid_growth(TableReader& table, const std::string& key, double fallback) {
+  const double g = table.number(key, fallback, {0.0, 1.5});
+  if (g > 0 && g < 1)
+    throw InputError(table.where(key) + " must be 0 (the preset's) or in [1, 1.5]");
+  return g;
+}
+
 WapConfig read_wap_config(TableReader& root) {
   WapConfig c;
   {
@@ -39,12 +46,8 @@ WapConfig read_wap_config(TableReader& root) {
     if (c.around % 2 != 0)
       throw InputError(s.where("around") + " must be even (a real FFT round the foil)");
     c.wall_spacing = s.number("wall_spacing", c.wall_spacing, {0.0, 0.2});
-    c.growth = s.number("growth", c.growth, {0.0, 1.5});
-    if (c.growth > 0 && c.growth < 1)
-      throw InputError(s.where("growth") + " must be 0 (the preset's) or in [1, 1.5]");
-    c.outer_growth = s.number("outer_growth", c.outer_growth, {0.0, 1.5});
-    if (c.outer_growth > 0 && c.outer_growth < 1)
-      throw InputError(s.where("outer_growth") + " must be 0 (the preset's) or in [1, 1.5]");
+    c.growth = read_ogrid_growth(s, "growth", c.growth);
+    c.outer_growth = read_ogrid_growth(s, "outer_growth", c.outer_growth);
     c.far_field = s.number("far_field", c.far_field, {2.0, 1000.0});
     c.advection_across = s.text("advection_across", c.advection_across, ogrid_upwind_names());
     c.advection_along = s.text("advection_along", c.advection_along, ogrid_upwind_names());

@@ -74,6 +74,9 @@ struct WapConfig {
 };
 
 WapConfig read_wap_config(TableReader& root);
+// A growth key of the O-grid's spacing across (growth, outer_growth) in a case's
+// [simulation] or a study's [study]: 0 keeps the preset's, else a ratio in [1, 1.5].
+double read_ogrid_growth(TableReader& table, const std::string& key, double fallback);
 void write_wap_config(const WapConfig& c, toml::table& root);
 
 struct PresetGrid {

@@ -120,11 +120,8 @@ StudyConfig parse_study(std::string_view text, const std::string& origin) {
   if (w.around % 2 != 0)
     throw InputError(study.where("around") + " must be even (a real FFT round the foil)");
   w.wall_spacing = study.number("wall_spacing", w.wall_spacing, {0.0, 0.2});
-  for (auto [key, value] : {std::pair{"growth", &w.growth}, {"outer_growth", &w.outer_growth}}) {
-    *value = study.number(key, *value, {0.0, 1.5});
-    if (*value > 0 && *value < 1)
-      throw InputError(study.where(key) + " must be 0 (the preset's) or in [1, 1.5]");
-  }
+  w.growth = read_ogrid_growth(study, "growth", w.growth);
+  w.outer_growth = read_ogrid_growth(study, "outer_growth", w.outer_growth);
   w.advection_across = study.text("advection_across", w.advection_across, ogrid_upwind_names());
   w.advection_along = study.text("advection_along", w.advection_along, ogrid_upwind_names());
   w.advection_form = study.text("advection_form", w.advection_form, ogrid_form_names());

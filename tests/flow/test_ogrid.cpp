@@ -9,6 +9,7 @@
 #include "run.h"
 #include "vortex.h"
 
+#include <algorithm>
 #include <cmath>
 #include <complex>
 #include <cstdio>
@@ -16,6 +17,7 @@
 #include <gtest/gtest.h>
 #include <numbers>
 #include <random>
+#include <set>
 #include <unistd.h>
 
 using namespace wap;
@@ -313,7 +315,9 @@ TEST(OGridFlow, AdamsBashforthLimitsOfTheUpwindSchemes) {
 }
 
 // A step whose CFL number would pass the scheme's limit is cut into substeps that stay inside
-// it: second-order upwinding with a step set for CFL 0.4 (the shipped cases' setting).
+// it: second-order upwinding with a step set for CFL 0.4 (the shipped cases' setting). The count
+// is set by the rate at the step's start, so a later substep can pass the target (0.7 of the
+// limit) by the rate's growth inside the step, a few per cent in this impulsive start.
 TEST(OGridFlow, SubstepsStayInsideTheSchemesStabilityLimit) {
   for (auto [across, along] : {std::pair{2, 2}, std::pair{3, 3}, std::pair{2, 3}}) {
     OGridFlowParams p;
@@ -326,7 +330,7 @@ TEST(OGridFlow, SubstepsStayInsideTheSchemesStabilityLimit) {
     for (int k = 0; k < 60; ++k)
       worst = std::max(worst, f.step(heave_pitch(f.time() + p.dt)).cfl);
     const double lim = ogrid_ab2_cfl_limit(p);
-    EXPECT_LE(worst, 0.7 * lim + 1e-12) << across << "/" << along;
+    EXPECT_LE(worst, 1.05 * 0.7 * lim) << across << "/" << along;
     EXPECT_GT(worst, 0.3 * lim) << across << "/" << along; // substeps were needed
   }
 }
@@ -353,6 +357,57 @@ TEST(OGridFlow, SavedStateContinuesBitForBit) {
   const double m = a.forces().moment;
   a.set_pose(a.pose());
   EXPECT_EQ(a.forces().moment, m);
+}
+
+// A step takes the fewest substeps that keep its CFL number at the target, any whole number
+// of them: on a step long enough to need several, counts that are not powers of two occur,
+// and no substep passes the target by more than the rate's change inside the step.
+TEST(OGridFlow, SubstepCountIsTheFewestWholeNumber) {
+  OGridFlowParams p;
+  p.nu = 1e-4;
+  p.dt = ogrid_stable_dt(OGrid(coarse_spec()), p.nu, 3.0, 2.0);
+  OGridFlow f(coarse_spec(), p, heave_pitch(0));
+  std::set<int> counts;
+  double worst = 0.0;
+  for (int k = 0; k < 40; ++k) {
+    const StepStats st = f.step(heave_pitch(f.time() + p.dt));
+    counts.insert(st.substeps);
+    worst = std::max(worst, st.cfl);
+  }
+  EXPECT_TRUE(std::any_of(counts.begin(), counts.end(), [](int c) { return (c & (c - 1)) != 0; }))
+      << "counts seen: " << counts.size();
+  const double target = std::min(p.target_cfl, 0.7 * ogrid_ab2_cfl_limit(p));
+  EXPECT_LE(worst, 1.02 * target);
+  EXPECT_GT(worst, 0.8 * target);
+}
+
+// A state saved before the substep count could be any whole number held the power-of-two
+// level; it resumes on the same wall operator as the count it stands for, bit for bit.
+TEST(OGridFlow, LegacySubstepLevelInSavedStateResumesTheSame) {
+  OGridFlowParams p;
+  p.nu = 1e-4;
+  p.dt = ogrid_stable_dt(OGrid(coarse_spec()), p.nu, 3.0, 2.0);
+  OGridFlow a(coarse_spec(), p, heave_pitch(0));
+  int last = 0;
+  for (int k = 0; k < 200 && last != 4; ++k)
+    last = a.step(heave_pitch(a.time() + p.dt)).substeps;
+  ASSERT_EQ(last, 4) << "no step of four substeps to save after";
+  std::vector<double> state, legacy;
+  a.save(state);
+  legacy = state;
+  ASSERT_EQ(legacy.back(), -4.0);
+  legacy.back() = 2.0; // level 2: four substeps
+  OGridFlow b(coarse_spec(), p, heave_pitch(0)), c(coarse_spec(), p, heave_pitch(0));
+  b.load(state);
+  c.load(legacy);
+  b.set_pose(b.pose());
+  c.set_pose(c.pose());
+  EXPECT_EQ(b.forces().moment, c.forces().moment);
+  EXPECT_EQ(b.vorticity(), c.vorticity());
+  legacy.back() = 6.0; // beyond the old levels (at most 5)
+  EXPECT_THROW(c.load(legacy), std::invalid_argument);
+  legacy.back() = -2.5;
+  EXPECT_THROW(c.load(legacy), std::invalid_argument);
 }
 
 // A coarse version (128 cells round, far field 10 C) of the prescribed case against the
