@@ -21,14 +21,19 @@ namespace wap {
 
 namespace {
 namespace fs = std::filesystem;
-constexpr CheckpointTag kTag = {'W', 'A', 'P', 'C', 'K', 'P', 'T', '1'};
-constexpr std::size_t kHeadSize = 11;
+// Version 2 (fortieth session) adds the previous step's moment, for the coupling's predictor;
+// a version-1 checkpoint resumes with the lagged moment on its first step.
+constexpr CheckpointTag kTagV1 = {'W', 'A', 'P', 'C', 'K', 'P', 'T', '1'};
+constexpr CheckpointTag kTag = {'W', 'A', 'P', 'C', 'K', 'P', 'T', '2'};
+constexpr std::size_t kHeadSizeV1 = 11, kHeadSize = 13;
 
 // Everything besides the flow fields that a resumed run needs to continue bit for bit.
 struct RunState {
   long long step = 0;
   PitchState pitch;
   double CM = 0.0;
+  double CM_prev = 0.0; // the moment one step before CM (valid when has_prev)
+  bool has_prev = false;
   long long ts_bytes = 0; // length of timeseries.csv at the checkpoint
   double max_cfl = 0.0;
   long long iterations = 0, max_iterations = 0, unconverged = 0;
@@ -47,12 +52,16 @@ void write_checkpoint(const fs::path& dir, const RunState& r, const FoilFlow& fl
                                     static_cast<double>(r.iterations),
                                     static_cast<double>(r.max_iterations),
                                     static_cast<double>(r.unconverged),
-                                    static_cast<double>(r.field_index)};
+                                    static_cast<double>(r.field_index),
+                                    r.CM_prev,
+                                    r.has_prev ? 1.0 : 0.0};
   write_checkpoint_file(dir / "state.bin", kTag, head, flow, scratch);
 }
 
 RunState read_checkpoint(const fs::path& file, FoilFlow& flow) {
-  const std::vector<double> head = read_checkpoint_file(file, kTag, kHeadSize, flow);
+  const bool v1 = read_checkpoint_tag(file) == kTagV1;
+  const std::vector<double> head =
+      read_checkpoint_file(file, v1 ? kTagV1 : kTag, v1 ? kHeadSizeV1 : kHeadSize, flow);
   RunState r;
   r.step = static_cast<long long>(head[0]);
   r.pitch = {head[1], head[2], head[3]};
@@ -63,6 +72,10 @@ RunState read_checkpoint(const fs::path& file, FoilFlow& flow) {
   r.max_iterations = static_cast<long long>(head[8]);
   r.unconverged = static_cast<long long>(head[9]);
   r.field_index = static_cast<long long>(head[10]);
+  if (!v1) {
+    r.CM_prev = head[11];
+    r.has_prev = head[12] != 0.0;
+  }
   return r;
 }
 
@@ -265,7 +278,14 @@ int run_wap(const CaseConfig& c, const fs::path& out, const RunControl& control)
         p.alpha = q.alpha;
         return p;
       };
-      PitchState next = pitch_step(pp, r.pitch, dt, driving(r.pitch, r.CM, h.hddot));
+      // The explicit scheme drives the step with the last step's moment (the paper's coupling).
+      // The iterative one starts from the moment extrapolated from the last two steps: the
+      // lagged moment was accepted whenever it was within the tolerance of the flow's, so a
+      // passive run carried a lag of one step in its moment, an error of order dt that a
+      // sensitive leading-edge event could grow (fortieth session); extrapolated, what is
+      // accepted is off by order dt^2.
+      const double cm_start = iterative && r.has_prev ? 2.0 * r.CM - r.CM_prev : r.CM;
+      PitchState next = pitch_step(pp, r.pitch, dt, driving(r.pitch, cm_start, h.hddot));
       Pose pose = pose_for(next);
       StepStats st;
       Forces f;
@@ -275,7 +295,7 @@ int run_wap(const CaseConfig& c, const fs::path& out, const RunControl& control)
         f = force_on_foil(pose, h);
       } else {
         // Sub-iterations on the moment with Aitken's dynamic relaxation (Kuettler & Wall).
-        double cm_guess = r.CM, relax = 0.5, res_prev = 0.0;
+        double cm_guess = cm_start, relax = 0.5, res_prev = 0.0;
         bool converged = false;
         for (iters = 1; iters <= w.max_iterations; ++iters) {
           if (iters > 1) {
@@ -289,13 +309,11 @@ int run_wap(const CaseConfig& c, const fs::path& out, const RunControl& control)
           // Converged when the moment the structure was advanced with is the moment the
           // flow returns at the end of the step (relative to 1 + |C_M|).
           const double cm_new = 2.0 * f.moment;
-          const double cm_used = iters > 1 ? cm_guess : r.CM;
+          const double cm_used = cm_guess;
           if (std::abs(cm_new - cm_used) <= w.tolerance * (1.0 + std::abs(cm_new))) {
             converged = true;
             break;
           }
-          if (iters == 1)
-            cm_guess = r.CM;
           const double res = cm_new - cm_guess;
           if (iters > 1 && res != res_prev)
             relax = std::clamp(-relax * res_prev / (res - res_prev), -2.0, 2.0);
@@ -307,6 +325,8 @@ int run_wap(const CaseConfig& c, const fs::path& out, const RunControl& control)
           ++r.unconverged;
       }
       r.pitch = next;
+      r.CM_prev = r.CM;
+      r.has_prev = true;
       r.CM = 2.0 * f.moment;
       r.step = n + 1;
       r.max_cfl = std::max(r.max_cfl, st.cfl);

@@ -309,3 +309,68 @@ TEST(WapRun, BodyFittedRunResumesByteIdentical) {
       ASSERT_TRUE(std::isfinite(v));
   fs::remove_all(base);
 }
+
+// The iterative coupling accepts a step when the moment it drove the pitch with is within
+// the tolerance of the flow's. Started from the lagged moment, every accepted step carried a
+// lag of one step in its moment; started from the moment extrapolated from the last two
+// steps, a run at the default tolerance (1e-3) follows the fully converged coupling (1e-10)
+// 40 times more closely than the lag allowed.
+TEST(WapRun, IterativeCouplingAtItsToleranceFollowsTheConvergedCoupling) {
+  const std::string text = std::string(kShortCase) +
+                           "solver = 'ogrid'\naround = 64\nwall_spacing = 0.01\n"
+                           "advection_across = 'upwind2'\ncfl = 0.3\n";
+  CaseConfig c = parse_case(text, "coupling.toml");
+  c.wap->t_end = 1.0;
+  const fs::path base = fs::temp_directory_path() / ("wap_cpl_" + std::to_string(::getpid()));
+  fs::remove_all(base);
+  ASSERT_EQ(run_wap(c, base / "default", {}), 0);
+  CaseConfig tight = c;
+  tight.wap->tolerance = 1e-10;
+  ASSERT_EQ(run_wap(tight, base / "tight", {}), 0);
+  const auto a = timeseries_rows(base / "default"), b = timeseries_rows(base / "tight");
+  ASSERT_EQ(a.size(), b.size());
+  double dtheta = 0.0, theta = 0.0;
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    dtheta = std::max(dtheta, std::abs(a[k][4] - b[k][4]));
+    theta = std::max(theta, std::abs(b[k][4]));
+  }
+  EXPECT_GT(theta, 1e-3); // the foil did pitch
+  // (measured: 1.5e-6 of 0.19 rad; the lagged start gave 6.4e-5)
+  EXPECT_LT(dtheta, 5e-5 * theta) << "largest theta difference " << dtheta << " of " << theta;
+  const nlohmann::json m = results(base / "tight");
+  EXPECT_GT(m["coupling"]["mean_iterations"].get<double>(), 2.0); // it did iterate
+  fs::remove_all(base);
+}
+
+// A checkpoint written before the coupling kept the previous step's moment (version 1: the
+// tag's last character '1', two head values fewer) still resumes: its first step starts from
+// the lagged moment, so it finishes within the coupling's tolerance of the uninterrupted run.
+TEST(WapRun, VersionOneCheckpointStillResumes) {
+  const std::string text = std::string(kShortCase) +
+                           "solver = 'ogrid'\naround = 64\nwall_spacing = 0.01\n"
+                           "advection_across = 'upwind2'\ncfl = 0.3\n";
+  CaseConfig c = parse_case(text, "v1.toml");
+  c.wap->t_end = 0.6;
+  c.wap->checkpoint_every = 500;
+  const fs::path base = fs::temp_directory_path() / ("wap_v1_" + std::to_string(::getpid()));
+  fs::remove_all(base);
+  ASSERT_EQ(run_wap(c, base / "whole", {}), 0);
+  RunControl stop;
+  int polls = 0;
+  stop.stop_requested = [&] { return ++polls == 701; };
+  ASSERT_EQ(run_wap(c, base / "split", stop), 4);
+  const fs::path state = base / "split/checkpoint/state.bin";
+  std::string bytes = slurp(state);
+  ASSERT_EQ(bytes[7], '2');
+  bytes[7] = '1';
+  bytes.erase(8 + 11 * sizeof(double), 2 * sizeof(double)); // head values 11 and 12
+  std::ofstream(state, std::ios::binary | std::ios::trunc) << bytes;
+  RunControl resume;
+  resume.resume = true;
+  ASSERT_EQ(run_wap(c, base / "split", resume), 0);
+  const auto a = timeseries_rows(base / "whole"), b = timeseries_rows(base / "split");
+  ASSERT_EQ(a.size(), b.size());
+  EXPECT_NEAR(a.back()[4], b.back()[4], 1e-5);
+  EXPECT_EQ(results(base / "split")["status"], "finished");
+  fs::remove_all(base);
+}
