@@ -283,8 +283,11 @@ int run_wap(const CaseConfig& c, const fs::path& out, const RunControl& control)
       // lagged moment was accepted whenever it was within the tolerance of the flow's, so a
       // passive run carried a lag of one step in its moment, an error of order dt that a
       // sensitive leading-edge event could grow (fortieth session); extrapolated, what is
-      // accepted is off by order dt^2.
-      const double cm_start = iterative && r.has_prev ? 2.0 * r.CM - r.CM_prev : r.CM;
+      // accepted is off by order dt^2. Only on the O-grid: the Cartesian solver's moment
+      // carries the immersed boundary's step-to-step sawtooth, which the extrapolation would
+      // carry forward (SS2 coarse to t = 8: 6 % more sub-iterations, theta within 7e-5 rad).
+      const bool extrapolate = iterative && body_fitted && r.has_prev;
+      const double cm_start = extrapolate ? 2.0 * r.CM - r.CM_prev : r.CM;
       PitchState next = pitch_step(pp, r.pitch, dt, driving(r.pitch, cm_start, h.hddot));
       Pose pose = pose_for(next);
       StepStats st;
