@@ -82,8 +82,8 @@ def main():
     ap.add_argument('out')
     ap.add_argument('--series', action='append', required=True, help='LABEL=PATH[@T0]')
     ap.add_argument('--window', action='append', help='A:B (default: the first series span)')
-    ap.add_argument('--quantity', action='append', choices=['CT', 'CL', 'CM'],
-                    help='default CM')
+    ap.add_argument('--quantity', action='append', choices=['CT', 'CL', 'CM', 'theta'],
+                    help='default CM; theta needs wap runs (their pitch angle)')
     ap.add_argument('--mark', type=float, action='append', default=[],
                     help='a vertical dotted line at this time')
     ap.add_argument('--title', default='')
