@@ -58,6 +58,12 @@ std::vector<std::vector<double>> timeseries_rows(const fs::path& dir) {
   return rows;
 }
 
+// kShortCase on a small O-grid (64 round), for the body-fitted runs' tests.
+std::string short_ogrid_case() {
+  return std::string(kShortCase) + "solver = 'ogrid'\naround = 64\nwall_spacing = 0.01\n"
+                                   "advection_across = 'upwind2'\ncfl = 0.3\n";
+}
+
 nlohmann::json results(const fs::path& dir) {
   nlohmann::json m = nlohmann::json::parse(slurp(dir / "metrics.json"));
   m.erase("performance"); // wall time differs between sessions, by nature
@@ -263,9 +269,7 @@ fields_every = 2.0
 
 // The body-fitted solver in a WAP run: resumes bit for bit, and its metrics say which solver.
 TEST(WapRun, BodyFittedRunResumesByteIdentical) {
-  const std::string text = std::string(kShortCase) +
-                           "solver = 'ogrid'\naround = 64\nwall_spacing = 0.01\n"
-                           "advection_across = 'upwind2'\ncfl = 0.3\n";
+  const std::string text = short_ogrid_case();
   CaseConfig c = parse_case(text, "short_ogrid.toml");
   c.wap->t_end = 0.6;
   c.wap->checkpoint_every = 500;
@@ -316,9 +320,7 @@ TEST(WapRun, BodyFittedRunResumesByteIdentical) {
 // steps, a run at the default tolerance (1e-3) follows the fully converged coupling (1e-10)
 // 40 times more closely than the lag allowed.
 TEST(WapRun, IterativeCouplingAtItsToleranceFollowsTheConvergedCoupling) {
-  const std::string text = std::string(kShortCase) +
-                           "solver = 'ogrid'\naround = 64\nwall_spacing = 0.01\n"
-                           "advection_across = 'upwind2'\ncfl = 0.3\n";
+  const std::string text = short_ogrid_case();
   CaseConfig c = parse_case(text, "coupling.toml");
   c.wap->t_end = 1.0;
   const fs::path base = fs::temp_directory_path() / ("wap_cpl_" + std::to_string(::getpid()));
@@ -346,9 +348,7 @@ TEST(WapRun, IterativeCouplingAtItsToleranceFollowsTheConvergedCoupling) {
 // tag's last character '1', two head values fewer) still resumes: its first step starts from
 // the lagged moment, so it finishes within the coupling's tolerance of the uninterrupted run.
 TEST(WapRun, VersionOneCheckpointStillResumes) {
-  const std::string text = std::string(kShortCase) +
-                           "solver = 'ogrid'\naround = 64\nwall_spacing = 0.01\n"
-                           "advection_across = 'upwind2'\ncfl = 0.3\n";
+  const std::string text = short_ogrid_case();
   CaseConfig c = parse_case(text, "v1.toml");
   c.wap->t_end = 0.6;
   c.wap->checkpoint_every = 500;
