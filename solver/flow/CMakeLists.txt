@@ -38,5 +38,9 @@ endif()
 # floating-point selects into branch-free code, and so vectorizes the loops (1.3-1.4x a koren3
 # step, docs/performance.md), only where it may assume that no floating-point operation traps.
 # No result changes: it allows no reassociation and no contraction (runs were compared bit
-# for bit with and without it, eighteenth session).
-set_source_files_properties(ogrid_flow.cpp PROPERTIES COMPILE_OPTIONS -fno-trapping-math)
+# for bit with and without it, eighteenth session). -ffp-contract=off keeps the AVX2 clones of
+# the hot loops (simd_dispatch.h) bit for bit with the baseline build: no multiply-add is ever
+# fused, whatever the CPU.
+set_source_files_properties(ogrid_flow.cpp PROPERTIES COMPILE_OPTIONS
+  "-fno-trapping-math;-ffp-contract=off")
+set_source_files_properties(ogrid_poisson.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)

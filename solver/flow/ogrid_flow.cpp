@@ -1,5 +1,7 @@
 #include "ogrid_flow.h"
 
+#include "simd_dispatch.h"
+
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
@@ -409,7 +411,8 @@ template <class Across, class Along> double OGridFlow::advective_rhs(std::vector
 // four nodes), so the fluxes out of every cell sum to zero exactly and the advection moves
 // vorticity between cells without making or losing any, also where the velocity varies
 // over a stencil (next to the wall, in a vortex eruption).
-template <class Across, class Along> double OGridFlow::flux_rhs(std::vector<double>& r) const {
+template <class Across, class Along>
+WAP_SIMD_CLONES double OGridFlow::flux_rhs(std::vector<double>& r) const {
   const int n = grid_.n(), m = grid_.m();
   const double de = grid_.d_eta(), ide2 = 1.0 / (de * de), nu = params_.nu;
   const Across across{};
@@ -588,7 +591,7 @@ StepStats OGridFlow::advance(const Pose& target) {
   return st;
 }
 
-void OGridFlow::substep(const Implicit& op, double dt) {
+WAP_SIMD_CLONES void OGridFlow::substep(const Implicit& op, double dt) {
   const int n = grid_.n(), m = grid_.m();
   const double nu = params_.nu;
   // Adams-Bashforth 2 for a step dt after one of dt_prev_ (Euler on the first).

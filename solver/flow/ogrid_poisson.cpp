@@ -1,5 +1,7 @@
 #include "ogrid_poisson.h"
 
+#include "simd_dispatch.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstring>
@@ -109,7 +111,8 @@ void OGridPoisson::solve_spectrum(const double* in, int rows, Spectrum& out) {
   out.assign(spec_, spec_ + static_cast<std::size_t>(nk_) * (m_ + 1));
 }
 
-void OGridPoisson::field_rows(const Spectrum& spectrum, int row0, int count, double* out) {
+WAP_SIMD_CLONES void OGridPoisson::field_rows(const Spectrum& spectrum, int row0, int count,
+                                              double* out) {
   std::copy(spectrum.begin() + static_cast<std::ptrdiff_t>(nk_) * row0,
             spectrum.begin() + static_cast<std::ptrdiff_t>(nk_) * (row0 + count), spec_);
   fftw_execute(static_cast<fftw_plan>(plan(false, count)));
@@ -142,7 +145,8 @@ OGridPoisson::LocalTail OGridPoisson::local_tail(int rows) const {
   return t;
 }
 
-void OGridPoisson::add_local_solution(const double* in, const LocalTail& tail, Spectrum& total) {
+WAP_SIMD_CLONES void OGridPoisson::add_local_solution(const double* in, const LocalTail& tail,
+                                                      Spectrum& total) {
   const int rows = tail.rows, r1 = rows - 1;
   std::memcpy(real_, in, static_cast<std::size_t>(n_) * rows * sizeof(double));
   fftw_execute(static_cast<fftw_plan>(plan(true, rows)));
@@ -185,7 +189,7 @@ void OGridPoisson::add_local_solution(const double* in, const LocalTail& tail, S
   }
 }
 
-void OGridPoisson::sweep() {
+WAP_SIMD_CLONES void OGridPoisson::sweep() {
   // Forward sweep: d_j = (r_j - a_j d_{j-1}) / denom_j with d_0 = psi_0 (the wall's value
   // moves to the right-hand side of line 1, the far field's to that of line M-1).
   std::complex<double>* s = spec_;
