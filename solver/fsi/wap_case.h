@@ -89,7 +89,13 @@ PresetGrid preset_grid(const std::string& preset);
 struct PresetOGrid {
   int around;
   double wall_spacing;
-  double growth = 1.03;      // across the wall, per cell (ogrid.growth)
+  // Across the wall, per cell (ogrid.growth). 1.015 since the forty-first session (1.03
+  // before): from one state in a strong leading-edge event (t = 42.3 of the SS2 replay) every
+  // grid from 192 to 1024 round lies within 1.6-6.1 % in C_M of the reference refined across
+  // until it stopped moving (OpenFOAM G9), while at 1.03 384-768 round were 12-17 % off: the
+  // reversed flow behind the nose needs the finer cells across (docs/validation.md, thirty-
+  // eighth and thirty-ninth sessions). The AVX2 loops paid for it (docs/performance.md).
+  double growth = 1.015;
   double outer_growth = 1.0; // beyond ogrid.outer_from (1: square cells to the far field)
 };
 PresetOGrid preset_ogrid(const std::string& preset);

@@ -186,7 +186,18 @@ int run_wap(const CaseConfig& c, const fs::path& out, const RunControl& control)
   RunState r;
   std::vector<double> scratch;
   if (control.resume) {
-    r = read_checkpoint(ck_dir / "state.bin", flow);
+    try {
+      r = read_checkpoint(ck_dir / "state.bin", flow);
+    } catch (const InputError& e) {
+      // A run that took its O-grid from a preset resumes on the preset of this binary; the
+      // presets' growth across changed in the forty-first session (1.03 -> 1.015).
+      if (body_fitted && w.growth <= 0.0)
+        throw InputError(std::string(e.what()) +
+                         " (the O-grid presets' growth across is 1.015 since the forty-first "
+                         "session, 1.03 before: a run made before then resumes with "
+                         "simulation.growth = 1.03 written into its case.toml)");
+      throw;
+    }
     fs::resize_file(ts_path, static_cast<std::uintmax_t>(r.ts_bytes));
     log << "resumed at step " << r.step << "\n";
   } else {

@@ -338,7 +338,9 @@ TEST(ConfigReader, OGridGrowthAcrossReachesTheGrid) {
   const CaseConfig d = parse_case("[simulation]\nsolver = 'ogrid'\npreset = 'medium'\n", "x.toml");
   ASSERT_TRUE(d.wap.has_value());
   const PresetOGrid po = preset_ogrid("medium");
-  EXPECT_EQ(po.growth, 1.03); // the presets' grids are those validated before the key existed
+  // the growth across that converged in the leading-edge event from t = 42.3 (forty-first
+  // session; 1.03 before)
+  EXPECT_EQ(po.growth, 1.015);
   EXPECT_EQ(po.outer_growth, 1.0);
   const OGridSpec preset = make_wap_setup(d.waves, *d.wap).flow.ogrid;
   EXPECT_EQ(preset.growth, po.growth);

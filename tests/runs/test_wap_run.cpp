@@ -374,3 +374,41 @@ TEST(WapRun, VersionOneCheckpointStillResumes) {
   EXPECT_EQ(results(base / "split")["status"], "finished");
   fs::remove_all(base);
 }
+
+// The O-grid presets' growth across changed (1.03 -> 1.015, forty-first session). A run made
+// before then from a preset has `growth = 0` in its case.toml and a state on the 1.03 grid:
+// resuming it on the new preset is refused with the way out named, and with the growth it was
+// made with written into its case.toml it resumes and ends as a whole run on that grid.
+TEST(WapRun, RunFromTheOldGrowthPresetResumesWithItsGrowthWrittenIn) {
+  const std::string text = short_ogrid_case();
+  CaseConfig preset = parse_case(text, "preset.toml");
+  preset.wap->t_end = 0.6;
+  preset.wap->checkpoint_every = 500;
+  CaseConfig old = preset;
+  old.wap->growth = 1.03;
+  const fs::path base = fs::temp_directory_path() / ("wap_oldg_" + std::to_string(::getpid()));
+  fs::remove_all(base);
+  ASSERT_EQ(run_wap(old, base / "whole", {}), 0);
+  int polls = 0;
+  RunControl stop;
+  stop.stop_requested = [&] { return ++polls == 701; };
+  ASSERT_EQ(run_wap(old, base / "split", stop), 4);
+  RunControl at_once;
+  at_once.stop_requested = [] { return true; };
+  ASSERT_EQ(run_wap(preset, base / "preset", at_once), 4);
+  const std::string made_with_preset = slurp(base / "preset/case.toml");
+  std::ofstream(base / "split/case.toml", std::ios::trunc) << made_with_preset;
+  RunControl resume;
+  resume.resume = true;
+  try {
+    run_wap(preset, base / "split", resume);
+    ADD_FAILURE() << "a state of another grid resumed";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("simulation.growth = 1.03"), std::string::npos)
+        << e.what();
+  }
+  std::ofstream(base / "split/case.toml", std::ios::trunc) << slurp(base / "whole/case.toml");
+  ASSERT_EQ(run_wap(old, base / "split", resume), 0);
+  EXPECT_EQ(slurp(base / "whole/timeseries.csv"), slurp(base / "split/timeseries.csv"));
+  fs::remove_all(base);
+}
