@@ -33,11 +33,15 @@ void write_checkpoint_file(const std::filesystem::path& file, const CheckpointTa
   write_file_atomic(file, b);
 }
 
-void require_same_case(const std::filesystem::path& run_dir, const std::string& resolved) {
+bool same_case(const std::filesystem::path& run_dir, const std::string& resolved) {
   std::ifstream in(run_dir / "case.toml", std::ios::binary);
   std::ostringstream was;
   was << in.rdbuf();
-  if (!in || was.str() != resolved)
+  return in && was.str() == resolved;
+}
+
+void require_same_case(const std::filesystem::path& run_dir, const std::string& resolved) {
+  if (!same_case(run_dir, resolved))
     throw InputError("cannot resume " + run_dir.string() +
                      ": its case.toml differs from this case (or is missing)");
 }

@@ -22,8 +22,10 @@ void write_checkpoint_file(const std::filesystem::path& file, const CheckpointTa
 // Loads the flow's state into `flow` and returns the head (head_size doubles). Throws
 // InputError naming the file when it is missing, of another kind, truncated, or from a
 // different grid.
+// Whether run_dir/case.toml holds exactly `resolved` (the case as the run writes it).
+bool same_case(const std::filesystem::path& run_dir, const std::string& resolved);
 // A run resumes only with the case it was started with: throws InputError unless
-// run_dir/case.toml holds exactly `resolved` (the case as the run writes it).
+// run_dir/case.toml holds exactly `resolved`.
 void require_same_case(const std::filesystem::path& run_dir, const std::string& resolved);
 
 // The tag a checkpoint file starts with (all zero when it cannot be read), so that a run can

@@ -144,11 +144,32 @@ int run_wap(const CaseConfig& c, const fs::path& out, const RunControl& control)
   const double dt = body_fitted ? op.dt : fp.dt;
   const long long total = static_cast<long long>(std::ceil(s.t_end / dt - 1e-9));
 
-  std::ostringstream resolved;
-  resolved << "# resolved by wap: every default written out\n" << to_toml(c) << "\n";
+  // The case as run: every default written out, and on the O-grid the grid the preset gave
+  // written into its own keys, so that the run directory keeps its grid when a later binary's
+  // presets change (as the growth across did in the forty-first session).
+  CaseConfig as_run = c;
+  if (body_fitted) {
+    WapConfig& grid_keys = *as_run.wap;
+    grid_keys.around = s.flow.ogrid.around;
+    grid_keys.wall_spacing = s.flow.ogrid.wall_spacing;
+    grid_keys.growth = s.flow.ogrid.growth;
+    grid_keys.outer_growth = s.flow.ogrid.outer_growth;
+  }
+  const auto case_text = [](const CaseConfig& k) {
+    std::ostringstream t;
+    t << "# resolved by wap: every default written out\n" << to_toml(k) << "\n";
+    return t.str();
+  };
+  const std::string resolved = case_text(as_run);
   const fs::path ts_path = out / "timeseries.csv", ck_dir = out / "checkpoint";
+  // A run directory written before the O-grid was written out holds the preset's zeros: it
+  // resumes on this binary's presets, which its checkpoint then has to fit.
+  bool written_before_the_grid = false;
   if (control.resume) {
-    require_same_case(out, resolved.str());
+    written_before_the_grid =
+        body_fitted && !same_case(out, resolved) && same_case(out, case_text(c));
+    if (!written_before_the_grid)
+      require_same_case(out, resolved);
   } else {
     std::error_code ec;
     fs::create_directories(out, ec);
@@ -156,7 +177,7 @@ int run_wap(const CaseConfig& c, const fs::path& out, const RunControl& control)
       throw std::runtime_error("cannot create " + out.string() + ": " + ec.message());
     fs::remove(out / "metrics.json", ec);
     fs::remove_all(ck_dir, ec);
-    write_file_atomic(out / "case.toml", resolved.str());
+    write_file_atomic(out / "case.toml", resolved);
   }
   // A kill between writing and renaming an output leaves its temporary file behind.
   for (const fs::path& d : {out, out / "fields", out / "body", ck_dir})
@@ -191,7 +212,7 @@ int run_wap(const CaseConfig& c, const fs::path& out, const RunControl& control)
     } catch (const InputError& e) {
       // A run that took its O-grid from a preset resumes on the preset of this binary; the
       // presets' growth across changed in the forty-first session (1.03 -> 1.015).
-      if (body_fitted && w.growth <= 0.0)
+      if (written_before_the_grid && w.growth <= 0.0)
         throw InputError(std::string(e.what()) +
                          " (the O-grid presets' growth across is 1.015 since the forty-first "
                          "session, 1.03 before: a run made before then resumes with "
@@ -323,8 +344,7 @@ int run_wap(const CaseConfig& c, const fs::path& out, const RunControl& control)
           // Converged when the moment the structure was advanced with is the moment the
           // flow returns at the end of the step (relative to 1 + |C_M|).
           const double cm_new = 2.0 * f.moment;
-          const double cm_used = cm_guess;
-          if (std::abs(cm_new - cm_used) <= w.tolerance * (1.0 + std::abs(cm_new))) {
+          if (std::abs(cm_new - cm_guess) <= w.tolerance * (1.0 + std::abs(cm_new))) {
             converged = true;
             break;
           }

@@ -2,6 +2,7 @@
 #include "error.h"
 #include "file_text.h"
 #include "pvd.h"
+#include "wap_case.h"
 #include "wap_run.h"
 
 #include <cmath>
@@ -62,6 +63,13 @@ std::vector<std::vector<double>> timeseries_rows(const fs::path& dir) {
 std::string short_ogrid_case() {
   return std::string(kShortCase) + "solver = 'ogrid'\naround = 64\nwall_spacing = 0.01\n"
                                    "advection_across = 'upwind2'\ncfl = 0.3\n";
+}
+
+// The case as `to_toml` writes it.
+std::string toml_text(const CaseConfig& c) {
+  std::ostringstream t;
+  t << to_toml(c);
+  return t.str();
 }
 
 nlohmann::json results(const fs::path& dir) {
@@ -376,9 +384,10 @@ TEST(WapRun, VersionOneCheckpointStillResumes) {
 }
 
 // The O-grid presets' growth across changed (1.03 -> 1.015, forty-first session). A run made
-// before then from a preset has `growth = 0` in its case.toml and a state on the 1.03 grid:
-// resuming it on the new preset is refused with the way out named, and with the growth it was
-// made with written into its case.toml it resumes and ends as a whole run on that grid.
+// before then from a preset has `growth = 0` in its case.toml (binaries of that time wrote the
+// preset's zeros) and a state on the 1.03 grid: resuming it on the new preset is refused with
+// the way out named, and with the growth it was made with written into its case.toml it
+// resumes and ends as a whole run on that grid.
 TEST(WapRun, RunFromTheOldGrowthPresetResumesWithItsGrowthWrittenIn) {
   const std::string text = short_ogrid_case();
   CaseConfig preset = parse_case(text, "preset.toml");
@@ -393,10 +402,9 @@ TEST(WapRun, RunFromTheOldGrowthPresetResumesWithItsGrowthWrittenIn) {
   RunControl stop;
   stop.stop_requested = [&] { return ++polls == 701; };
   ASSERT_EQ(run_wap(old, base / "split", stop), 4);
-  RunControl at_once;
-  at_once.stop_requested = [] { return true; };
-  ASSERT_EQ(run_wap(preset, base / "preset", at_once), 4);
-  const std::string made_with_preset = slurp(base / "preset/case.toml");
+  // The case.toml such a binary wrote: the preset's zeros, not the grid they gave.
+  const std::string made_with_preset =
+      "# resolved by wap: every default written out\n" + toml_text(preset) + "\n";
   std::ofstream(base / "split/case.toml", std::ios::trunc) << made_with_preset;
   RunControl resume;
   resume.resume = true;
@@ -407,8 +415,42 @@ TEST(WapRun, RunFromTheOldGrowthPresetResumesWithItsGrowthWrittenIn) {
     EXPECT_NE(std::string(e.what()).find("simulation.growth = 1.03"), std::string::npos)
         << e.what();
   }
-  std::ofstream(base / "split/case.toml", std::ios::trunc) << slurp(base / "whole/case.toml");
+  // As the refusal says: growth = 1.03 written into that case.toml, the rest left as it was.
+  std::ofstream(base / "split/case.toml", std::ios::trunc)
+      << "# resolved by wap: every default written out\n" + toml_text(old) + "\n";
   ASSERT_EQ(run_wap(old, base / "split", resume), 0);
   EXPECT_EQ(slurp(base / "whole/timeseries.csv"), slurp(base / "split/timeseries.csv"));
+  fs::remove_all(base);
+}
+
+// A run from a preset writes the O-grid it got into its case.toml (cells round, first spacing,
+// growths), so that its run directory keeps its grid whatever later presets say; resumed from
+// that file, as `wap run --resume` reads it, it ends bit for bit as the whole run.
+TEST(WapRun, PresetRunWritesItsGridAndResumesFromIt) {
+  CaseConfig c = parse_case(std::string(kShortCase) + "solver = 'ogrid'\ncfl = 0.3\n"
+                                                      "advection_across = 'upwind2'\n",
+                            "preset.toml");
+  c.wap->t_end = 0.15;
+  c.wap->checkpoint_every = 100;
+  ASSERT_EQ(c.wap->around, 0);
+  ASSERT_EQ(c.wap->growth, 0.0);
+  const PresetOGrid po = preset_ogrid(c.wap->preset);
+  const fs::path base = fs::temp_directory_path() / ("wap_grid_" + std::to_string(::getpid()));
+  fs::remove_all(base);
+  ASSERT_EQ(run_wap(c, base / "whole", {}), 0);
+  RunControl stop;
+  int polls = 0;
+  stop.stop_requested = [&] { return ++polls == 151; };
+  ASSERT_EQ(run_wap(c, base / "split", stop), 4);
+  const CaseConfig written = load_case(base / "split/case.toml");
+  EXPECT_EQ(written.wap->around, po.around);
+  EXPECT_EQ(written.wap->wall_spacing, po.wall_spacing);
+  EXPECT_EQ(written.wap->growth, po.growth);
+  EXPECT_EQ(written.wap->outer_growth, po.outer_growth);
+  RunControl resume;
+  resume.resume = true;
+  ASSERT_EQ(run_wap(written, base / "split", resume), 0);
+  EXPECT_EQ(slurp(base / "whole/timeseries.csv"), slurp(base / "split/timeseries.csv"));
+  EXPECT_EQ(slurp(base / "whole/case.toml"), slurp(base / "split/case.toml"));
   fs::remove_all(base);
 }
