@@ -19,9 +19,6 @@ void write_checkpoint_file(const std::filesystem::path& file, const CheckpointTa
                            const std::vector<double>& head, const FoilFlow& flow,
                            std::vector<double>& scratch);
 
-// Loads the flow's state into `flow` and returns the head (head_size doubles). Throws
-// InputError naming the file when it is missing, of another kind, truncated, or from a
-// different grid.
 // Whether run_dir/case.toml holds exactly `resolved` (the case as the run writes it).
 bool same_case(const std::filesystem::path& run_dir, const std::string& resolved);
 // A run resumes only with the case it was started with: throws InputError unless
@@ -32,6 +29,9 @@ void require_same_case(const std::filesystem::path& run_dir, const std::string& 
 // read the older versions of its own kind.
 CheckpointTag read_checkpoint_tag(const std::filesystem::path& file);
 
+// Loads the flow's state into `flow` and returns the head (head_size doubles). Throws
+// InputError naming the file when it is missing, of another kind, truncated, or from a
+// different grid.
 std::vector<double> read_checkpoint_file(const std::filesystem::path& file,
                                          const CheckpointTag& tag, std::size_t head_size,
                                          FoilFlow& flow);
